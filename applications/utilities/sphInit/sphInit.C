@@ -1,0 +1,323 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphInit
+
+Description
+    Seeds an SPH cloud from system/sphInitDict: boxes, spheres, cylinders
+    and closed surfaces (constant/triSurface, CGAL inside test) filled at
+    spacing dx on a lattice or jittered lattice, and Gaussian blobs of N
+    particles. Lattice masses are calibrated so that the kernel sum of a
+    full lattice gives exactly rho0. Every input is checked before anything
+    is written.
+
+Usage
+    sphInit [-cloud name]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "Cloud.H"
+#include "sphParticle.H"
+#include "sphKernel.H"
+#include "Random.H"
+#include "HashSet.H"
+#include "Enum.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+#include "closedSurface.H"
+
+using namespace Foam;
+
+namespace
+{
+
+enum class latticeType { cartesian, jittered };
+const Enum<latticeType> latticeNames
+({
+    { latticeType::cartesian, "cartesian" },
+    { latticeType::jittered, "jittered" },
+});
+
+const wordList regionTypes({"box", "sphere", "cylinder", "surface", "gaussian"});
+
+struct seeds
+{
+    DynamicList<point> x;
+    DynamicList<vector> U;
+    DynamicList<scalar> m;
+};
+
+//- Kernel sum over a full lattice around one point (d = 2 or 3)
+scalar latticeSum(const sphKernel& W, const scalar dx, const scalar h, const label nDim)
+{
+    const label n = label(ceil(sphKernel::kappa*h/dx)) + 1;
+    scalar sum = 0;
+    for (label i = -n; i <= n; ++i)
+        for (label j = -n; j <= n; ++j)
+            for (label k = (nDim == 3 ? -n : 0); k <= (nDim == 3 ? n : 0); ++k)
+                sum += W.W(dx*Foam::sqrt(scalar(i*i + j*j + k*k)), h);
+    return sum;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote("Seed an SPH cloud from system/sphInitDict");
+    argList::addOption("cloud", "name", "cloud name (default: from dictionary or sph)");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    IOdictionary initDict
+    (
+        IOobject("sphInitDict", runTime.system(), mesh, IOobject::MUST_READ)
+    );
+    const word cloudName
+    (
+        args.getOrDefault<word>
+        (
+            "cloud", initDict.getOrDefault<word>("cloud", "sph")
+        )
+    );
+    IOdictionary cloudDict
+    (
+        IOobject
+        (
+            cloudName + "Properties", runTime.constant(), mesh,
+            IOobject::MUST_READ
+        )
+    );
+
+    const scalar dx = initDict.get<scalar>("dx");
+    if (dx <= 0)
+    {
+        FatalIOErrorInFunction(initDict)
+            << "dx must be positive, not " << dx << exit(FatalIOError);
+    }
+    const scalar hByDx = initDict.getOrDefault<scalar>("hByDx", 1.3);
+    if (hByDx < 0.8 || hByDx > 3)
+    {
+        FatalIOErrorInFunction(initDict)
+            << "hByDx = " << hByDx << " is out of range [0.8, 3]: below it"
+            << " particles have too few neighbours, above it the cost grows"
+            << " as (h/dx)^d for no gain" << exit(FatalIOError);
+    }
+    const scalar h = hByDx*dx;
+    const scalar rho0 =
+        cloudDict.subDict("equationOfState").get<scalar>("rho0");
+
+    // 2D meshes: lattice in the plane, particles on the mid-plane
+    const label nDim = mesh.nSolutionD();
+    label emptyDir = -1;
+    const boundBox& bb = mesh.bounds();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mesh.solutionD()[d] < 0) emptyDir = d;
+    }
+    autoPtr<sphKernel> kernel
+    (
+        sphKernel::New(cloudDict.subDict("kernel"), nDim)
+    );
+    const scalar mLattice = rho0/latticeSum(*kernel, dx, h, nDim);
+
+    const latticeType lattice =
+        latticeNames.getOrDefault("lattice", initDict, latticeType::cartesian);
+    const scalar jitter =
+        lattice == latticeType::jittered
+      ? initDict.getOrDefault<scalar>("jitter", 0.1)
+      : 0;
+    Random rnd(initDict.getOrDefault<label>("seed", 1));
+
+    seeds s;
+    HashSet<FixedList<label, 3>, FixedList<label, 3>::Hash<>> used;
+    const point origin = bb.min() + 0.5*dx*vector::one;
+    auto project = [&](point p)
+    {
+        if (emptyDir >= 0) p[emptyDir] = 0.5*(bb.min()[emptyDir] + bb.max()[emptyDir]);
+        return p;
+    };
+
+    const dictionary& regions = initDict.subDict("regions");
+    for (const entry& e : regions)
+    {
+        if (!e.isDict()) continue;
+        const dictionary& rd = e.dict();
+        const word type(rd.get<word>("type"));
+        const vector U(rd.getOrDefault<vector>("U", Zero));
+        const label n0 = s.x.size();
+
+        if (!regionTypes.found(type))
+        {
+            FatalIOErrorInFunction(rd)
+                << "Unknown region type " << type << nl << nl
+                << "Valid region types :" << nl << regionTypes
+                << exit(FatalIOError);
+        }
+
+        if (type == "gaussian")
+        {
+            const point c(rd.get<point>("centre"));
+            const scalar sigma = rd.get<scalar>("sigma");
+            const label n = rd.get<label>("n");
+            if (sigma <= 0 || n < 1)
+            {
+                FatalIOErrorInFunction(rd)
+                    << "sigma must be positive and n >= 1" << exit(FatalIOError);
+            }
+            const scalar m =
+                rd.found("mass") ? rd.get<scalar>("mass")
+              : rd.get<scalar>("totalMass")/n;
+            for (label i = 0; i < n; ++i)
+            {
+                s.x.append(project(c + sigma*rnd.GaussNormal<vector>()));
+                s.U.append(U);
+                s.m.append(m);
+            }
+        }
+        else
+        {
+            // Inside test and bounding box of the region
+            std::function<bool(const point&)> inside;
+            boundBox rb;
+            autoPtr<closedSurface> surf;
+            if (type == "box")
+            {
+                rb = boundBox(rd.get<point>("min"), rd.get<point>("max"));
+                inside = [rb](const point& p) { return rb.contains(p); };
+            }
+            else if (type == "sphere")
+            {
+                const point c(rd.get<point>("centre"));
+                const scalar r = rd.get<scalar>("radius");
+                rb = boundBox(c - r*vector::one, c + r*vector::one);
+                inside = [=](const point& p)
+                {
+                    vector d = p - c;
+                    if (emptyDir >= 0) d[emptyDir] = 0;
+                    return magSqr(d) < r*r;
+                };
+            }
+            else if (type == "cylinder")
+            {
+                const point p1(rd.get<point>("p1")), p2(rd.get<point>("p2"));
+                const scalar r = rd.get<scalar>("radius");
+                const vector ax = p2 - p1;
+                rb = boundBox(min(p1, p2) - r*vector::one, max(p1, p2) + r*vector::one);
+                inside = [=](const point& p)
+                {
+                    const scalar t = ((p - p1) & ax)/magSqr(ax);
+                    return t >= 0 && t <= 1 && magSqr(p - p1 - t*ax) < r*r;
+                };
+            }
+            else
+            {
+                const fileName file
+                (
+                    runTime.constant()/"triSurface"/rd.get<fileName>("file")
+                );
+                surf.reset(new closedSurface(file));
+                if (!surf->valid())
+                {
+                    FatalIOErrorInFunction(rd)
+                        << "surface of region " << e.keyword() << ": "
+                        << surf->error().c_str() << exit(FatalIOError);
+                }
+                rb = boundBox
+                (
+                    point(surf->min()[0], surf->min()[1], surf->min()[2]),
+                    point(surf->max()[0], surf->max()[1], surf->max()[2])
+                );
+                const closedSurface& S = *surf;
+                inside = [&S](const point& p)
+                {
+                    return S.inside({p.x(), p.y(), p.z()});
+                };
+            }
+
+            FixedList<label, 3> lo, hi;
+            for (direction d = 0; d < 3; ++d)
+            {
+                lo[d] = label(ceil((max(rb.min()[d], bb.min()[d]) - origin[d])/dx));
+                hi[d] = label(floor((min(rb.max()[d], bb.max()[d]) - origin[d])/dx));
+                if (d == emptyDir) lo[d] = hi[d] = 0;
+            }
+            const scalar zMid =
+                emptyDir >= 0 ? 0.5*(bb.min()[emptyDir] + bb.max()[emptyDir]) : 0;
+            FixedList<label, 3> ijk;
+            for (ijk[2] = lo[2]; ijk[2] <= hi[2]; ++ijk[2])
+            for (ijk[1] = lo[1]; ijk[1] <= hi[1]; ++ijk[1])
+            for (ijk[0] = lo[0]; ijk[0] <= hi[0]; ++ijk[0])
+            {
+                point p;
+                for (direction d = 0; d < 3; ++d)
+                {
+                    p[d] = d == emptyDir ? zMid : origin[d] + ijk[d]*dx;
+                }
+                // Test the region in the plane the user gave it (2D: the
+                // region's own mid-plane is irrelevant)
+                point pt = p;
+                if (emptyDir >= 0) pt[emptyDir] = 0.5*(rb.min()[emptyDir] + rb.max()[emptyDir]);
+                if (!inside(pt) || used.found(ijk)) continue;
+                used.insert(ijk);
+                if (jitter > 0)
+                {
+                    p += project(jitter*dx*(rnd.sample01<vector>() - 0.5*vector::one))
+                       - project(Zero);
+                }
+                s.x.append(p);
+                s.U.append(U);
+                s.m.append(mLattice);
+            }
+        }
+
+        // Every particle must start inside the mesh
+        for (label i = n0; i < s.x.size(); ++i)
+        {
+            if (mesh.cellTree().findInside(s.x[i]) < 0)
+            {
+                FatalIOErrorInFunction(rd)
+                    << "region " << e.keyword() << " seeds a particle at "
+                    << s.x[i] << " outside the mesh " << bb
+                    << exit(FatalIOError);
+            }
+        }
+        Info<< "Region " << e.keyword() << " (" << type << "): "
+            << s.x.size() - n0 << " particles" << endl;
+        if (s.x.size() == n0)
+        {
+            WarningInFunction
+                << "region " << e.keyword() << " seeds no particles" << endl;
+        }
+    }
+
+    if (s.x.empty())
+    {
+        FatalIOErrorInFunction(regions)
+            << "no particles seeded" << exit(FatalIOError);
+    }
+
+    Cloud<sphParticle> cloud(mesh, cloudName, IDLList<sphParticle>());
+    forAll(s.x, i)
+    {
+        sphParticle* p =
+            new sphParticle(mesh, s.x[i], mesh.cellTree().findInside(s.x[i]));
+        p->U() = s.U[i];
+        p->rho() = rho0;
+        p->h() = h;
+        p->mass() = s.m[i];
+        p->origId() = i;
+        cloud.addParticle(p);
+    }
+    cloud.write();
+
+    Info<< nl << "Wrote " << cloud.size() << " particles of cloud "
+        << cloudName << " to " << runTime.timeName() << "/lagrangian/"
+        << cloudName << " (" << nDim << "D, dx " << dx << ", h " << h
+        << ", lattice mass " << mLattice << ")" << nl << nl << "End" << nl
+        << endl;
+
+    return 0;
+}

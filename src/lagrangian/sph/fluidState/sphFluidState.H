@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphFluidState
+
+Description
+    The cloud's particle state as contiguous arrays (structure of arrays),
+    which every SPH loop reads: fluid particles, their neighbour lists, and
+    the boundary particles sampled on the walls. The OpenFOAM particles of
+    the cloud are filled from and written back to it at read/write times.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphFluidState_H
+#define sphFluidState_H
+
+#include "pointField.H"
+#include "scalarField.H"
+#include "labelList.H"
+#include "neighbourList.H"
+
+namespace Foam
+{
+
+class sphFluidState
+{
+public:
+
+    // Geometry of the run
+
+        //- 2 or 3
+        label nDim = 3;
+
+        //- Direction kept fixed in 2D (-1 in 3D) and its mid-plane value
+        label emptyDir = -1;
+        scalar midPlane = 0;
+
+    // Fluid particles
+
+        pointField x;
+        vectorField U;
+        vectorField a;
+        scalarField rho;
+        scalarField p;
+        scalarField h;
+        scalarField m;
+        labelList id;
+
+        //- Fluid neighbours (excluding self) and boundary neighbours
+        neighbourList fluidNbr;
+        neighbourList wallNbr;
+
+    // Boundary particles (static)
+
+        pointField xb;
+        scalarField hb;
+
+        //- Akinci's psi = rho0 * V_b: the mass a boundary particle stands for
+        scalarField psib;
+
+
+    label size() const { return x.size(); }
+
+    void setSize(const label n)
+    {
+        x.setSize(n); U.setSize(n); a.setSize(n, Zero); rho.setSize(n);
+        p.setSize(n, Zero); h.setSize(n); m.setSize(n); id.setSize(n);
+    }
+
+    //- Reorder the fluid arrays: new[k] = old[order[k]]
+    void permute(const labelList& order)
+    {
+        x = pointField(x, order); U = vectorField(U, order);
+        a = vectorField(a, order); rho = scalarField(rho, order);
+        p = scalarField(p, order); h = scalarField(h, order);
+        m = scalarField(m, order); id = labelList(UIndirectList<label>(id, order));
+    }
+
+    //- Total fluid mass
+    scalar totalMass() const { return sum(m); }
+};
+
+} // End namespace Foam
+
+#endif

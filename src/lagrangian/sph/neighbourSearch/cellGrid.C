@@ -1,0 +1,131 @@
+#include "cellGrid.H"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+Foam::FixedList<Foam::label, 3> Foam::cellGrid::cellCoord(const point& p) const
+{
+    FixedList<label, 3> c;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const label i = label((p[d] - origin_[d])*invCellSize_);
+        c[d] = min(max(i, label(0)), n_[d] - 1);
+    }
+    return c;
+}
+
+
+void Foam::cellGrid::reset
+(
+    const boundBox& box,
+    const scalar cellSize,
+    const Vector<label>& solD
+)
+{
+    cellSize_ = cellSize;
+    invCellSize_ = 1/cellSize;
+    origin_ = box.min();
+    for (direction d = 0; d < 3; ++d)
+    {
+        n_[d] =
+            solD[d] < 0
+          ? 1
+          : max(label(1), label(ceil(box.span()[d]*invCellSize_)));
+    }
+    cellStart_.setSize(nCells() + 1);
+}
+
+
+Foam::labelList Foam::cellGrid::sort(const pointField& x)
+{
+    const label n = x.size();
+    labelList cell(n);
+    cellStart_ = Zero;
+    for (label i = 0; i < n; ++i)
+    {
+        cell[i] = cellIndex(cellCoord(x[i]));
+        ++cellStart_[cell[i] + 1];
+    }
+    for (label c = 0; c < nCells(); ++c)
+    {
+        cellStart_[c + 1] += cellStart_[c];
+    }
+
+    // Stable counting sort: equal cells keep their order (reproducible)
+    labelList order(n);
+    labelList fill(SubList<label>(cellStart_, nCells()));
+    for (label i = 0; i < n; ++i)
+    {
+        order[fill[cell[i]]++] = i;
+    }
+    return order;
+}
+
+
+void Foam::cellGrid::neighbours
+(
+    const pointField& xq,
+    const scalarField& hq,
+    const pointField& xs,
+    const scalarField& hs,
+    const scalar kappa,
+    const bool excludeSelf,
+    neighbourList& nbr
+) const
+{
+    const label n = xq.size();
+    nbr.offsets_.setSize(n + 1);
+    nbr.offsets_[0] = 0;
+
+    label nThreads = 1;
+    #ifdef _OPENMP
+    nThreads = omp_get_max_threads();
+    #endif
+
+    // Each thread fills its own contiguous block, merged afterwards
+    List<DynamicList<label>> local(nThreads);
+
+    #pragma omp parallel num_threads(nThreads)
+    {
+        label t = 0;
+        #ifdef _OPENMP
+        t = omp_get_thread_num();
+        #endif
+        const label i0 = (n*t)/nThreads, i1 = (n*(t + 1))/nThreads;
+        DynamicList<label>& buf = local[t];
+        buf.reserve(32*(i1 - i0));
+
+        for (label i = i0; i < i1; ++i)
+        {
+            const point& xi = xq[i];
+            const scalar hi = hq[i];
+            forEachNear
+            (
+                xi,
+                [&](const label j)
+                {
+                    const scalar rc = 0.5*kappa*(hi + hs[j]);
+                    if (magSqr(xi - xs[j]) < rc*rc && !(excludeSelf && j == i))
+                    {
+                        buf.append(j);
+                    }
+                }
+            );
+            nbr.offsets_[i + 1] = buf.size();
+        }
+    }
+
+    // Offsets were local per thread: shift and concatenate
+    label total = 0;
+    for (label t = 0; t < nThreads; ++t) total += local[t].size();
+    nbr.index_.setSize(total);
+    label shift = 0;
+    for (label t = 0; t < nThreads; ++t)
+    {
+        const label i0 = (n*t)/nThreads, i1 = (n*(t + 1))/nThreads;
+        for (label i = i0; i < i1; ++i) nbr.offsets_[i + 1] += shift;
+        std::copy(local[t].begin(), local[t].end(), nbr.index_.begin() + shift);
+        shift += local[t].size();
+    }
+}

@@ -1,0 +1,334 @@
+#include "sphCloud.H"
+#include "wallSampler.H"
+
+namespace Foam
+{
+    defineTemplateTypeNameAndDebug(Cloud<sphParticle>, 0);
+}
+
+const Foam::Enum<Foam::sphCloud::pressureGradientForm>
+Foam::sphCloud::pressureGradientNames
+({
+    { pressureGradientForm::monaghan, "monaghan" },
+    { pressureGradientForm::mueller2003, "mueller2003" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphCloud::sphCloud
+(
+    const word& cloudName,
+    const fvMesh& mesh,
+    const vector& g
+)
+:
+    Cloud<sphParticle>(mesh, cloudName, false),
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            cloudName + "Properties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ_IF_MODIFIED,
+            IOobject::NO_WRITE
+        )
+    ),
+    g_(g),
+    domain_(mesh.bounds()),
+    pressureGradient_
+    (
+        pressureGradientNames.getOrDefault
+        (
+            "pressureGradient", dict_, pressureGradientForm::monaghan
+        )
+    ),
+    eulerianOutput_(dict_.getOrDefault<bool>("eulerianOutput", false)),
+    nLost_(0)
+{
+    // Cloud reads only the positions; the particle fields are ours to read
+    sphParticle::readFields(static_cast<Cloud<sphParticle>&>(*this));
+    setGeometry();
+    readState();
+
+    kernel_ = sphKernel::New(dict_.subDict("kernel"), state_.nDim);
+    W_.reset(new sphKernelTable(*kernel_));
+    eos_ = equationOfState::New(dict_.subDict("equationOfState"));
+    viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
+    boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
+    smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
+    integrator_ = sphIntegrator::New(dict_.subDict("integrator"));
+    walls_.reset
+    (
+        new wallReflection
+        (
+            mesh, dict_.getOrDefault<scalar>("wallRestitution", 0)
+        )
+    );
+
+    smoothingLength_->initialise(state_);
+    if (min(state_.h) <= 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "particles need a positive smoothing length h: give"
+            << " smoothingLength { h ..; } or seed them with sphInit"
+            << exit(FatalIOError);
+    }
+
+    // Fluid spacing from the particle mass, for the boundary sampling
+    const scalar dx =
+        pow(gAverage(state_.m)/eos_->rho0(), 1.0/state_.nDim);
+    boundary_->initialise(state_, *W_, dx, eos_->rho0());
+
+    // Accelerations are part of the state: recompute only at a fresh start
+    // (a restart reads the ones written, so it continues bit for bit)
+    if (gSumMag(state_.a) == 0)
+    {
+        computeAccelerations();
+    }
+
+    Info<< "SPH cloud " << cloudName << ": " << state_.size()
+        << " fluid particles, " << nBoundary() << " boundary particles, "
+        << walls_->nTriangles() << " wall triangles, " << state_.nDim << "D"
+        << nl << "    kernel " << kernel_->type()
+        << ", equationOfState " << eos_->type()
+        << " (c0 " << eos_->c0() << ")"
+        << ", viscosity models " << viscosity_.size()
+        << ", boundary " << boundary_->type()
+        << ", smoothingLength " << smoothingLength_->type()
+        << ", integrator " << integrator_->type() << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::sphCloud::setGeometry()
+{
+    const label nD = mesh_.nSolutionD();
+    if (nD != 2 && nD != 3)
+    {
+        FatalErrorInFunction
+            << "SPH runs in 2D or 3D; the mesh has " << nD
+            << " solution directions" << exit(FatalError);
+    }
+    state_.nDim = nD;
+    state_.emptyDir = -1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mesh_.solutionD()[d] < 0)
+        {
+            state_.emptyDir = d;
+            state_.midPlane = 0.5*(domain_.min()[d] + domain_.max()[d]);
+        }
+    }
+}
+
+
+void Foam::sphCloud::readState()
+{
+    const label n = size();
+    if (n == 0)
+    {
+        FatalErrorInFunction
+            << "cloud " << name() << " has no particles at time "
+            << mesh_.time().timeName() << ": seed it with sphInit"
+            << exit(FatalError);
+    }
+    state_.setSize(n);
+    label i = 0;
+    for (const sphParticle& p : *this)
+    {
+        state_.x[i] = p.position();
+        state_.U[i] = p.U();
+        state_.a[i] = p.a();
+        state_.rho[i] = p.rho();
+        state_.p[i] = p.p();
+        state_.h[i] = p.h();
+        state_.m[i] = p.mass();
+        state_.id[i] = p.origId();
+        if (state_.emptyDir >= 0)
+        {
+            state_.x[i][state_.emptyDir] = state_.midPlane;
+        }
+        ++i;
+    }
+}
+
+
+void Foam::sphCloud::updateNeighbours()
+{
+    const scalar support = sphKernel::kappa*max(state_.h);
+    if (support > grid_.cellSize()*(1 + 1e-12) || grid_.nCells() <= 1)
+    {
+        grid_.reset(domain_, support, mesh_.solutionD());
+    }
+    state_.permute(grid_.sort(state_.x));
+    grid_.neighbours
+    (
+        state_.x, state_.h, state_.x, state_.h,
+        sphKernel::kappa, true, state_.fluidNbr
+    );
+    if (boundary_->active())
+    {
+        boundary_->findNeighbours(state_);
+    }
+}
+
+
+void Foam::sphCloud::computeDensity()
+{
+    const sphFluidState& s = state_;
+    const sphKernelTable& W = *W_;
+    const label n = s.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar rho = s.m[i]*W.W(0, s.h[i]);
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const label j = s.fluidNbr[k];
+            rho += s.m[j]*W.W(mag(s.x[i] - s.x[j]), 0.5*(s.h[i] + s.h[j]));
+        }
+        state_.rho[i] = rho;
+    }
+    if (boundary_->active())
+    {
+        boundary_->addDensity(state_, W, state_.rho);
+    }
+}
+
+
+template<class Coeff>
+void Foam::sphCloud::addPressureAcceleration(const Coeff& coeff)
+{
+    const sphFluidState& s = state_;
+    const sphKernelTable& W = *W_;
+    const label n = s.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        vector ai(Zero);
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const label j = s.fluidNbr[k];
+            const vector rij = s.x[i] - s.x[j];
+            const scalar r = mag(rij);
+            if (r < VSMALL) continue;
+            ai -= coeff(i, j)*W.dWdr(r, 0.5*(s.h[i] + s.h[j]))/r*rij;
+        }
+        state_.a[i] += ai;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphCloud::computeAccelerations()
+{
+    updateNeighbours();
+    if (smoothingLength_->correct(state_, *W_))
+    {
+        updateNeighbours();
+    }
+    computeDensity();
+    eos_->correct(state_.rho, state_.p);
+
+    state_.a = g_;
+    const sphFluidState& s = state_;
+    switch (pressureGradient_)
+    {
+        case pressureGradientForm::monaghan:
+            // Momentum-conserving: m_j (p_i/rho_i^2 + p_j/rho_j^2)
+            addPressureAcceleration
+            (
+                [&s](label i, label j)
+                {
+                    return s.m[j]*(s.p[i]/sqr(s.rho[i]) + s.p[j]/sqr(s.rho[j]));
+                }
+            );
+            break;
+        case pressureGradientForm::mueller2003:
+            // Seed eq. 2.14 divided by rho_i: m_j (p_i + p_j)/(2 rho_i rho_j)
+            addPressureAcceleration
+            (
+                [&s](label i, label j)
+                {
+                    return s.m[j]*(s.p[i] + s.p[j])/(2*s.rho[i]*s.rho[j]);
+                }
+            );
+            break;
+    }
+    if (boundary_->active())
+    {
+        boundary_->addAcceleration(state_, *W_, state_.a);
+    }
+    for (const viscosityModel& v : viscosity_)
+    {
+        v.addAcceleration(state_, *W_, eos_->c0(), state_.a);
+    }
+    if (state_.emptyDir >= 0)
+    {
+        state_.a.replace(state_.emptyDir, 0);
+    }
+}
+
+
+Foam::scalar Foam::sphCloud::maxDeltaT() const
+{
+    scalar nu = 0;
+    for (const viscosityModel& v : viscosity_) nu += v.nu();
+    return integrator_->maxDeltaT(state_, eos_->c0(), nu);
+}
+
+
+void Foam::sphCloud::kick(const scalar dt)
+{
+    state_.U += dt*state_.a;
+}
+
+
+void Foam::sphCloud::drift(const scalar dt)
+{
+    const label n = state_.size();
+    const wallReflection& walls = *walls_;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        point xNew = state_.x[i] + dt*state_.U[i];
+        walls.constrain(state_.x[i], xNew, state_.U[i]);
+        state_.x[i] = xNew;
+    }
+}
+
+
+void Foam::sphCloud::evolve(const scalar dt)
+{
+    integrator_->step(*this, dt);
+
+    if (mesh_.time().writeTime())
+    {
+        storeParticles();
+        writeEulerian();
+    }
+}
+
+
+Foam::scalar Foam::sphCloud::maxDensityError() const
+{
+    const scalar rho0 = eos_->rho0();
+    // Compression only: a summation density is deficient at a free surface
+    // by construction, which says nothing about the solver's accuracy
+    scalar e = 0;
+    for (const scalar rho : state_.rho) e = max(e, rho/rho0 - 1);
+    return e;
+}
+
+
+Foam::scalar Foam::sphCloud::kineticEnergy() const
+{
+    scalar ke = 0;
+    forAll(state_.m, i) ke += 0.5*state_.m[i]*magSqr(state_.U[i]);
+    return ke;
+}

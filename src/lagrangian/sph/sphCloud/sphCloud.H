@@ -1,0 +1,161 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphCloud
+
+Description
+    A cloud of SPH fluid particles (weakly compressible SPH, seed ch. 2.2).
+    It owns its submodels, each chosen by `type` in a sub-dictionary of
+    constant/<cloudName>Properties: kernel, equationOfState, viscosity,
+    boundary, smoothingLength, integrator. The particles of the cloud are
+    the read/write form; the SPH loops run on sphFluidState's arrays.
+
+    A 2D mesh (one cell thick with empty patches) gives a 2D run: 2D kernel
+    normalisation and particles held on the mid-plane.
+
+    One step (computeAccelerations): sort the particles by grid cell,
+    find neighbours, update h, sum density (fluid + boundary), pressure
+    from the equation of state, then pressure, viscous, boundary and body
+    accelerations.
+
+SourceFiles
+    sphCloud.C
+    sphCloudIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphCloud_H
+#define sphCloud_H
+
+#include "Cloud.H"
+#include "sphParticle.H"
+#include "IOdictionary.H"
+#include "fvMesh.H"
+#include "Enum.H"
+#include "sphFluidState.H"
+#include "cellGrid.H"
+#include "sphKernel.H"
+#include "sphKernelTable.H"
+#include "equationOfState.H"
+#include "viscosityModel.H"
+#include "boundaryModel.H"
+#include "smoothingLengthModel.H"
+#include "sphIntegrator.H"
+#include "wallReflection.H"
+
+namespace Foam
+{
+
+class sphCloud
+:
+    public Cloud<sphParticle>
+{
+public:
+
+    //- Symmetric pressure-gradient forms
+    enum class pressureGradientForm { monaghan, mueller2003 };
+    static const Enum<pressureGradientForm> pressureGradientNames;
+
+private:
+
+    const fvMesh& mesh_;
+    IOdictionary dict_;
+    const vector g_;
+
+    sphFluidState state_;
+    boundBox domain_;
+    cellGrid grid_;
+
+    autoPtr<sphKernel> kernel_;
+    autoPtr<sphKernelTable> W_;
+    autoPtr<equationOfState> eos_;
+    PtrList<viscosityModel> viscosity_;
+    autoPtr<boundaryModel> boundary_;
+    autoPtr<smoothingLengthModel> smoothingLength_;
+    autoPtr<sphIntegrator> integrator_;
+    autoPtr<wallReflection> walls_;
+
+    pressureGradientForm pressureGradient_;
+    bool eulerianOutput_;
+
+    //- Particles found outside the mesh at write times (must stay 0)
+    label nLost_;
+
+    // Private member functions
+
+        //- Fill the arrays from the particles read
+        void readState();
+
+        //- Set 2D/3D from the mesh
+        void setGeometry();
+
+        //- Cell sort, fluid and wall neighbour lists
+        void updateNeighbours();
+
+        void computeDensity();
+
+        template<class Coeff>
+        void addPressureAcceleration(const Coeff& coeff);
+
+public:
+
+    sphCloud
+    (
+        const word& cloudName,
+        const fvMesh& mesh,
+        const vector& g
+    );
+
+    sphCloud(const sphCloud&) = delete;
+    void operator=(const sphCloud&) = delete;
+
+
+    // Access
+
+        const sphFluidState& state() const { return state_; }
+        const sphKernel& kernel() const { return *kernel_; }
+        const sphKernelTable& kernelTable() const { return *W_; }
+        const equationOfState& eos() const { return *eos_; }
+        const IOdictionary& dict() const { return dict_; }
+        label nDim() const { return state_.nDim; }
+        label nLost() const { return nLost_; }
+
+
+    // Evolution
+
+        //- Largest stable time step for the current state
+        scalar maxDeltaT() const;
+
+        //- Advance one step of dt; stores the particles at write times
+        void evolve(const scalar dt);
+
+        //- Velocity update v += dt a
+        void kick(const scalar dt);
+
+        //- Position update x += dt v with wall reflection
+        void drift(const scalar dt);
+
+        //- Neighbours, h, density, pressure and accelerations
+        void computeAccelerations();
+
+
+    // Diagnostics
+
+        //- max(rho/rho0 - 1): the largest compression
+        scalar maxDensityError() const;
+        scalar kineticEnergy() const;
+        scalar totalMass() const { return state_.totalMass(); }
+        label nBoundary() const { return state_.xb.size(); }
+
+
+    // I-O
+
+        //- Copy the arrays back into the cloud's particles (write times)
+        void storeParticles();
+
+        //- Write alpha.sph, U.sph and p.sph on the mesh if asked
+        void writeEulerian() const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,100 @@
+#include "sphCloud.H"
+#include "volFields.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+
+void Foam::sphCloud::storeParticles()
+{
+    clear();
+    const sphFluidState& s = state_;
+    DynamicList<label> lost;
+    forAll(s.x, i)
+    {
+        const label celli = mesh_.cellTree().findInside(s.x[i]);
+        if (celli < 0)
+        {
+            lost.append(i);
+            continue;
+        }
+        sphParticle* p = new sphParticle(mesh_, s.x[i], celli);
+        p->U() = s.U[i];
+        p->a() = s.a[i];
+        p->rho() = s.rho[i];
+        p->p() = s.p[i];
+        p->h() = s.h[i];
+        p->mass() = s.m[i];
+        p->origId() = s.id[i];
+        addParticle(p);
+    }
+    if (lost.size())
+    {
+        nLost_ += lost.size();
+        WarningInFunction
+            << lost.size() << " particles outside the mesh at time "
+            << mesh_.time().timeName() << ", first at " << s.x[lost[0]]
+            << ": they are not written" << endl;
+    }
+}
+
+
+void Foam::sphCloud::writeEulerian() const
+{
+    if (!eulerianOutput_) return;
+
+    // Shepard-normalised SPH interpolation at the cell centres (seed 2.3):
+    // alpha = sum_j V_j W, U = sum_j V_j U_j W / alpha, V_j = m_j/rho_j
+    const volVectorField::Internal& C = mesh_.C();
+    auto field = [&](const word& name, const dimensionSet& dims, auto zero)
+    {
+        using FieldType = GeometricField
+        <
+            decltype(zero), fvPatchField, volMesh
+        >;
+        return tmp<FieldType>::New
+        (
+            IOobject
+            (
+                name, mesh_.time().timeName(), mesh_,
+                IOobject::NO_READ, IOobject::NO_WRITE
+            ),
+            mesh_,
+            dimensioned<decltype(zero)>("zero", dims, zero)
+        );
+    };
+    tmp<volScalarField> talpha = field("alpha." + name(), dimless, scalar(0));
+    tmp<volVectorField> tU = field("U." + name(), dimVelocity, vector::zero);
+    tmp<volScalarField> tp = field("p." + name(), dimPressure, scalar(0));
+    scalarField& alpha = talpha.ref().primitiveFieldRef();
+    vectorField& U = tU.ref().primitiveFieldRef();
+    scalarField& p = tp.ref().primitiveFieldRef();
+
+    const sphFluidState& s = state_;
+    const sphKernelTable& W = *W_;
+    #pragma omp parallel for schedule(static)
+    for (label celli = 0; celli < mesh_.nCells(); ++celli)
+    {
+        const point& c = C[celli];
+        scalar a = 0, pc = 0;
+        vector Uc(Zero);
+        grid_.forEachNear
+        (
+            c,
+            [&](const label j)
+            {
+                const scalar w = s.m[j]/s.rho[j]*W.W(mag(c - s.x[j]), s.h[j]);
+                a += w;
+                Uc += w*s.U[j];
+                pc += w*s.p[j];
+            }
+        );
+        alpha[celli] = min(a, scalar(1));
+        if (a > SMALL)
+        {
+            U[celli] = Uc/a;
+            p[celli] = pc/a;
+        }
+    }
+    talpha().write();
+    tU().write();
+    tp().write();
+}

@@ -1,0 +1,50 @@
+#include "sphParticle.H"
+
+const std::size_t Foam::sphParticle::sizeofFields
+(
+    sizeof(sphParticle) - sizeof(particle)
+);
+
+
+Foam::sphParticle::sphParticle
+(
+    const polyMesh& mesh,
+    Istream& is,
+    bool readFields,
+    bool newFormat
+)
+:
+    particle(mesh, is, readFields, newFormat)
+{
+    if (readFields)
+    {
+        if (is.format() == IOstream::ASCII)
+        {
+            is >> U_ >> a_ >> rho_ >> p_ >> h_ >> mass_;
+        }
+        else
+        {
+            is.read(reinterpret_cast<char*>(&U_), sizeofFields);
+        }
+    }
+    is.check(FUNCTION_NAME);
+}
+
+
+Foam::Ostream& Foam::operator<<(Ostream& os, const sphParticle& p)
+{
+    if (os.format() == IOstream::ASCII)
+    {
+        os  << static_cast<const particle&>(p)
+            << token::SPACE << p.U_ << token::SPACE << p.a_
+            << token::SPACE << p.rho_ << token::SPACE << p.p_
+            << token::SPACE << p.h_ << token::SPACE << p.mass_;
+    }
+    else
+    {
+        os  << static_cast<const particle&>(p);
+        os.write(reinterpret_cast<const char*>(&p.U_), sphParticle::sizeofFields);
+    }
+    os.check(FUNCTION_NAME);
+    return os;
+}

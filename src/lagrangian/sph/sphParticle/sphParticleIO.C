@@ -1,0 +1,43 @@
+#include "sphParticle.H"
+#include "IOstreams.H"
+#include "IOField.H"
+
+// The particle's own fields as one list so read/write stay in step
+#define SPH_PARTICLE_FIELDS(F) \
+    F(vector, "U", U_) F(vector, "a", a_) F(scalar, "rho", rho_) \
+    F(scalar, "p", p_) F(scalar, "h", h_) F(scalar, "mass", mass_)
+
+template<class CloudType>
+void Foam::sphParticle::readFields(CloudType& c)
+{
+    const bool valid = c.size();
+    particle::readFields(c);
+
+    #define READ_FIELD(Type, name, member)                                     \
+    {                                                                         \
+        IOField<Type> f(c.fieldIOobject(name, IOobject::MUST_READ), valid);   \
+        c.checkFieldIOobject(c, f);                                           \
+        label i = 0;                                                          \
+        for (sphParticle& p : c) p.member = f[i++];                           \
+    }
+    SPH_PARTICLE_FIELDS(READ_FIELD)
+    #undef READ_FIELD
+}
+
+
+template<class CloudType>
+void Foam::sphParticle::writeFields(const CloudType& c)
+{
+    particle::writeFields(c);
+    const label np = c.size();
+
+    #define WRITE_FIELD(Type, name, member)                                    \
+    {                                                                         \
+        IOField<Type> f(c.fieldIOobject(name, IOobject::NO_READ), np);        \
+        label i = 0;                                                          \
+        for (const sphParticle& p : c) f[i++] = p.member;                     \
+        f.write(np > 0);                                                      \
+    }
+    SPH_PARTICLE_FIELDS(WRITE_FIELD)
+    #undef WRITE_FIELD
+}

@@ -1,0 +1,160 @@
+#include "akinci2012.H"
+#include "wallSampler.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace boundaryModels
+{
+    defineTypeNameAndDebug(akinci2012, 0);
+    addToRunTimeSelectionTable(boundaryModel, akinci2012, dictionary);
+}
+}
+
+
+Foam::boundaryModels::akinci2012::akinci2012
+(
+    const dictionary& dict,
+    const polyMesh& mesh
+)
+:
+    boundaryModel(dict, mesh),
+    mesh_(mesh),
+    spacing_(dict.getOrDefault<scalar>("spacing", 0)),
+    psiFactor_(dict.getOrDefault<scalar>("psiFactor", 0))
+{
+    if (spacing_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "spacing must be positive (or absent), not " << spacing_
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::boundaryModels::akinci2012::initialise
+(
+    sphFluidState& s,
+    const sphKernelTable& W,
+    const scalar fluidSpacing,
+    const scalar rho0
+)
+{
+    const scalar dx = spacing_ > 0 ? spacing_ : fluidSpacing;
+    s.xb = wallSampler::sample(mesh_, dx, s.emptyDir, s.midPlane);
+
+    // Boundary particles use the fluid's largest smoothing length
+    const scalar h = max(s.h);
+    s.hb.setSize(s.xb.size(), h);
+
+    grid_.reset(mesh_.bounds(), sphKernel::kappa*h, mesh_.solutionD());
+    const labelList order(grid_.sort(s.xb));
+    s.xb = pointField(s.xb, order);
+
+    neighbourList self;
+    grid_.neighbours(s.xb, s.hb, s.xb, s.hb, sphKernel::kappa, false, self);
+    s.psib.setSize(s.xb.size());
+    forAll(s.xb, b)
+    {
+        scalar sumW = 0;
+        for (label k = self.begin(b); k < self.end(b); ++k)
+        {
+            sumW += W.W(mag(s.xb[b] - s.xb[self[k]]), h);
+        }
+        s.psib[b] = rho0/sumW;
+    }
+
+    const scalar gamma =
+        psiFactor_ > 0 ? psiFactor_ : restCalibration(W, fluidSpacing, dx, h, s.nDim);
+    s.psib *= gamma;
+    Info<< "    akinci2012: " << s.xb.size() << " boundary particles, spacing "
+        << dx << ", volume factor " << gamma << endl;
+}
+
+
+Foam::scalar Foam::boundaryModels::akinci2012::restCalibration
+(
+    const sphKernelTable& W,
+    const scalar dx,
+    const scalar dxb,
+    const scalar h,
+    const label nDim
+)
+{
+    // A lattice particle half a spacing from a flat wall y = 0
+    const label n = label(ceil(sphKernel::kappa*h/min(dx, dxb))) + 1;
+    const label nk = nDim == 3 ? n : 0;
+    const point t(0, 0.5*dx, 0);
+    scalar full = 0, half = 0, wallAtT = 0, wallAtWall = 0;
+    for (label i = -n; i <= n; ++i)
+    {
+        for (label k = -nk; k <= nk; ++k)
+        {
+            for (label j = -n; j <= n; ++j)
+            {
+                const point p(i*dx, j*dx, k*dx);
+                full += W.W(mag(p), h);
+                if (j >= 0) half += W.W(mag(p + point(0, 0.5*dx, 0) - t), h);
+            }
+            const point b(i*dxb, 0, k*dxb);
+            wallAtT += W.W(mag(b - t), h);
+            wallAtWall += W.W(mag(b), h);
+        }
+    }
+    return (1 - half/full)/(wallAtT/wallAtWall);
+}
+
+
+void Foam::boundaryModels::akinci2012::findNeighbours(sphFluidState& s) const
+{
+    grid_.neighbours(s.x, s.h, s.xb, s.hb, sphKernel::kappa, false, s.wallNbr);
+}
+
+
+void Foam::boundaryModels::akinci2012::addDensity
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    scalarField& rho
+) const
+{
+    const label n = s.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar sum = 0;
+        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
+        {
+            const label b = s.wallNbr[k];
+            sum += s.psib[b]*W.W(mag(s.x[i] - s.xb[b]), 0.5*(s.h[i] + s.hb[b]));
+        }
+        rho[i] += sum;
+    }
+}
+
+
+void Foam::boundaryModels::akinci2012::addAcceleration
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    vectorField& a
+) const
+{
+    const label n = s.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar pi = s.p[i]/sqr(s.rho[i]);
+        if (pi == 0) continue;
+        vector ai(Zero);
+        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
+        {
+            const label b = s.wallNbr[k];
+            const vector rib = s.x[i] - s.xb[b];
+            const scalar r = mag(rib);
+            if (r < VSMALL) continue;
+            ai -= s.psib[b]*pi*W.dWdr(r, 0.5*(s.h[i] + s.hb[b]))/r*rib;
+        }
+        a[i] += ai;
+    }
+}

@@ -1,0 +1,92 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::boundaryModels::akinci2012
+
+Description
+    One layer of boundary particles on the wall patches with the volume
+    correction of Akinci et al. 2012 (Versatile rigid-fluid coupling):
+        psi_b  = rho0 / sum_k W(x_b - x_k)        (k: boundary particles)
+        rho_i += sum_b psi_b W_ib
+        a_i   -= sum_b psi_b p_i/rho_i^2 grad W_ib
+    so unevenly sampled walls still push back evenly. Walls are free-slip.
+
+    One layer with Akinci's psi stands for a whole kernel's worth of fluid:
+    a lattice particle half a spacing from the wall would start 50 %
+    over-dense (2D, Wendland C2, h = 1.3 dx) and the column would explode.
+    psi is therefore scaled by the factor that gives exactly rho0 to a rest
+    lattice by a flat wall (restCalibration, computed from the kernel), or
+    by psiFactor if the dictionary gives one.
+
+    Dictionary: spacing (default: the fluid particle spacing), psiFactor.
+
+SourceFiles
+    akinci2012.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef boundaryModels_akinci2012_H
+#define boundaryModels_akinci2012_H
+
+#include "boundaryModel.H"
+#include "cellGrid.H"
+
+namespace Foam
+{
+namespace boundaryModels
+{
+
+class akinci2012
+:
+    public boundaryModel
+{
+    const polyMesh& mesh_;
+    const scalar spacing_;
+    const scalar psiFactor_;
+    cellGrid grid_;
+
+public:
+
+    TypeName("akinci2012");
+
+    akinci2012(const dictionary& dict, const polyMesh& mesh);
+
+    //- psi factor giving rest density to a lattice (spacing dx) half a
+    //  spacing from a flat wall sampled at spacing dxb
+    static scalar restCalibration
+    (
+        const sphKernelTable& W,
+        const scalar dx,
+        const scalar dxb,
+        const scalar h,
+        const label nDim
+    );
+
+    virtual void initialise
+    (
+        sphFluidState& s,
+        const sphKernelTable& W,
+        const scalar spacing,
+        const scalar rho0
+    );
+
+    virtual void findNeighbours(sphFluidState& s) const;
+
+    virtual void addDensity
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        scalarField& rho
+    ) const;
+
+    virtual void addAcceleration
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        vectorField& a
+    ) const;
+};
+
+} // End namespace boundaryModels
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,42 @@
+#include "equationOfState.H"
+#include "selectModel.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(equationOfState, 0);
+    defineRunTimeSelectionTable(equationOfState, dictionary);
+}
+
+
+Foam::equationOfState::equationOfState(const dictionary& dict)
+:
+    rho0_(dict.get<scalar>("rho0")),
+    clampNegative_(dict.getOrDefault<bool>("clampNegativePressure", true))
+{
+    if (rho0_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "rho0 must be positive, not " << rho0_ << exit(FatalIOError);
+    }
+}
+
+
+Foam::autoPtr<Foam::equationOfState> Foam::equationOfState::New
+(
+    const dictionary& dict
+)
+{
+    return selectModel<equationOfState>(dict, "equationOfState");
+}
+
+
+void Foam::equationOfState::correct(const scalarField& rho, scalarField& p) const
+{
+    const label n = rho.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar pi = pressure(rho[i]);
+        p[i] = clampNegative_ ? max(pi, scalar(0)) : pi;
+    }
+}

@@ -1,0 +1,42 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphIntegrators::leapfrog
+
+Description
+    Kick-drift-kick leapfrog (velocity Verlet): symplectic and second order,
+        v += dt/2 a;  x += dt v (walls reflect);  a = a(x, v);  v += dt/2 a.
+    The acceleration at the end of a step is kept (and written) for the
+    first kick of the next, so a restart continues the same trajectory.
+
+SourceFiles
+    leapfrog.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphIntegrators_leapfrog_H
+#define sphIntegrators_leapfrog_H
+
+#include "sphIntegrator.H"
+
+namespace Foam
+{
+namespace sphIntegrators
+{
+
+class leapfrog
+:
+    public sphIntegrator
+{
+public:
+
+    TypeName("leapfrog");
+
+    explicit leapfrog(const dictionary& dict) : sphIntegrator(dict) {}
+
+    virtual void step(sphCloud& cloud, const scalar dt) const;
+};
+
+} // End namespace sphIntegrators
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphKernelTable
+
+Description
+    Tabulated copy of a kernel for the hot loops: W, dW/dr and lap W at h = 1
+    sampled on q in [0, kappa] and interpolated linearly, then scaled by
+    powers of h. Inline and free of virtual calls; accurate to about 1e-7 of
+    the peak with the default 2048 intervals. Pairs see the same table entry
+    from both sides, so pair forces stay exactly antisymmetric.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphKernelTable_H
+#define sphKernelTable_H
+
+#include "sphKernel.H"
+#include "scalarList.H"
+
+namespace Foam
+{
+
+class sphKernelTable
+{
+    label nDim_;
+    scalar dq_, invDq_;
+    scalarList W_, dWdr_, lapW_;
+
+    inline scalar lookup(const scalarList& t, const scalar q) const
+    {
+        const scalar s = q*invDq_;
+        const label i = label(s);
+        const scalar w = s - i;
+        return (1 - w)*t[i] + w*t[i + 1];
+    }
+
+    inline scalar invHd(const scalar h) const
+    {
+        return nDim_ == 2 ? 1/(h*h) : 1/(h*h*h);
+    }
+
+public:
+
+    static constexpr scalar kappa = sphKernel::kappa;
+
+    explicit sphKernelTable(const sphKernel& k, const label n = 2048)
+    :
+        nDim_(k.nDim()),
+        dq_(kappa/n),
+        invDq_(n/kappa),
+        W_(n + 2, Zero),
+        dWdr_(n + 2, Zero),
+        lapW_(n + 2, Zero)
+    {
+        for (label i = 0; i <= n; ++i)
+        {
+            // The viscosity kernel is singular at 0: sample just off it
+            const scalar q = max(i*dq_, 1e-3*dq_);
+            W_[i] = k.W(q, 1);
+            dWdr_[i] = k.dWdr(q, 1);
+            lapW_[i] = k.lapW(q, 1);
+        }
+        // Entries past kappa stay zero so q -> kappa interpolates to zero
+    }
+
+    label nDim() const { return nDim_; }
+
+    inline scalar W(const scalar r, const scalar h) const
+    {
+        const scalar q = r/h;
+        return q < kappa ? lookup(W_, q)*invHd(h) : 0;
+    }
+
+    inline scalar dWdr(const scalar r, const scalar h) const
+    {
+        const scalar q = r/h;
+        return q < kappa ? lookup(dWdr_, q)*invHd(h)/h : 0;
+    }
+
+    inline scalar lapW(const scalar r, const scalar h) const
+    {
+        const scalar q = r/h;
+        return q < kappa ? lookup(lapW_, q)*invHd(h)/(h*h) : 0;
+    }
+};
+
+} // End namespace Foam
+
+#endif

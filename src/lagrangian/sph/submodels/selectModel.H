@@ -1,0 +1,51 @@
+/*---------------------------------------------------------------------------*\
+Function
+    Foam::selectModel
+
+Description
+    The one run-time selector all submodel families share: reads `type`
+    from the model's dictionary and constructs it from the family's RTS
+    table; an unknown name is a FatalIOError naming the dictionary, the
+    keyword and every valid choice.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef selectModel_H
+#define selectModel_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "error.H"
+
+namespace Foam
+{
+
+template<class Base, class... Args>
+autoPtr<Base> selectModel
+(
+    const dictionary& dict,
+    const word& family,
+    Args&&... args
+)
+{
+    const word modelType(dict.get<word>("type"));
+
+    auto cstrIter = Base::dictionaryConstructorTablePtr_->cfind(modelType);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict,
+            family,
+            modelType,
+            *Base::dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return autoPtr<Base>(cstrIter()(dict, std::forward<Args>(args)...));
+}
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,31 @@
+#include "fixed.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace smoothingLengthModels
+{
+    defineTypeNameAndDebug(fixed, 0);
+    addToRunTimeSelectionTable(smoothingLengthModel, fixed, dictionary);
+}
+}
+
+
+Foam::smoothingLengthModels::fixed::fixed(const dictionary& dict)
+:
+    smoothingLengthModel(dict),
+    h_(dict.getOrDefault<scalar>("h", 0))
+{
+    if (h_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "h must be positive (or absent), not " << h_
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::smoothingLengthModels::fixed::initialise(sphFluidState& s) const
+{
+    if (h_ > 0) s.h = h_;
+}

@@ -1,0 +1,48 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::smoothingLengthModels::fixed
+
+Description
+    Constant smoothing length: each particle keeps the h it was seeded
+    with, or all take `h` when the dictionary gives one.
+
+SourceFiles
+    fixed.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef smoothingLengthModels_fixed_H
+#define smoothingLengthModels_fixed_H
+
+#include "smoothingLengthModel.H"
+
+namespace Foam
+{
+namespace smoothingLengthModels
+{
+
+class fixed
+:
+    public smoothingLengthModel
+{
+    //- Given h, or 0 to keep the particles' own
+    const scalar h_;
+
+public:
+
+    TypeName("fixed");
+
+    explicit fixed(const dictionary& dict);
+
+    virtual void initialise(sphFluidState& s) const;
+
+    virtual bool correct(sphFluidState&, const sphKernelTable&) const
+    {
+        return false;
+    }
+};
+
+} // End namespace smoothingLengthModels
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,58 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::smoothingLengthModel
+
+Description
+    Base class of the smoothing-length (kernel length) models, selected by
+    `smoothingLength { type <name>; }`. Every particle carries its own h;
+    a model sets it before the density is summed. Adaptive models (seed
+    ch. 4.4) belong to this family.
+
+SourceFiles
+    smoothingLengthModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef smoothingLengthModel_H
+#define smoothingLengthModel_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+#include "sphFluidState.H"
+#include "sphKernelTable.H"
+
+namespace Foam
+{
+
+class smoothingLengthModel
+{
+public:
+
+    TypeName("smoothingLengthModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        smoothingLengthModel,
+        dictionary,
+        (const dictionary& dict),
+        (dict)
+    );
+
+    explicit smoothingLengthModel(const dictionary&) {}
+
+    static autoPtr<smoothingLengthModel> New(const dictionary& dict);
+
+    virtual ~smoothingLengthModel() = default;
+
+    //- Set h once the particles are read
+    virtual void initialise(sphFluidState& s) const = 0;
+
+    //- Update h for the current positions; false if h did not change
+    virtual bool correct(sphFluidState& s, const sphKernelTable& W) const = 0;
+};
+
+} // End namespace Foam
+
+#endif

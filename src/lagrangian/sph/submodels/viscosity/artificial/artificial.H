@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::viscosityModels::artificial
+
+Description
+    Monaghan's artificial viscosity (Monaghan 1992), acting only on
+    approaching pairs:
+        Pi_ij = (-alpha c0 mu_ij + beta mu_ij^2)/rho_ij,
+        mu_ij = h_ij (v_ij . r_ij)/(r_ij^2 + 0.01 h_ij^2)  (v_ij . r_ij < 0)
+        a_i  -= sum_j m_j Pi_ij grad W_ij
+    In 2D its shear viscosity is about alpha c0 h/8: keep alpha as small as
+    stability allows, or it slows a dam-break front for the wrong reason.
+
+SourceFiles
+    artificial.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef viscosityModels_artificial_H
+#define viscosityModels_artificial_H
+
+#include "viscosityModel.H"
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+class artificial
+:
+    public viscosityModel
+{
+    const scalar alpha_;
+    const scalar beta_;
+
+public:
+
+    TypeName("artificial");
+
+    explicit artificial(const dictionary& dict);
+
+    virtual void addAcceleration
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const scalar c0,
+        vectorField& a
+    ) const;
+};
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+#endif

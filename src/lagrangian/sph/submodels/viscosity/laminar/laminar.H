@@ -1,0 +1,53 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::viscosityModels::laminar
+
+Description
+    Laminar (Newtonian) viscosity in the form of Morris, Fox & Zhu 1997:
+        a_i += sum_j m_j (mu_i + mu_j)/(rho_i rho_j)
+               (r_ij . grad W_ij)/(r_ij^2 + 0.01 h_ij^2) v_ij,  mu = rho nu
+    It uses the kernel's first derivative only, so it is accurate with any
+    kernel of the family.
+
+SourceFiles
+    laminar.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef viscosityModels_laminar_H
+#define viscosityModels_laminar_H
+
+#include "viscosityModel.H"
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+class laminar
+:
+    public viscosityModel
+{
+    const scalar nu_;
+
+public:
+
+    TypeName("laminar");
+
+    explicit laminar(const dictionary& dict);
+
+    virtual scalar nu() const { return nu_; }
+
+    virtual void addAcceleration
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const scalar c0,
+        vectorField& a
+    ) const;
+};
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+#endif

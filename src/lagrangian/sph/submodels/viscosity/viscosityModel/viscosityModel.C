@@ -1,0 +1,51 @@
+#include "viscosityModel.H"
+#include "selectModel.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(viscosityModel, 0);
+    defineRunTimeSelectionTable(viscosityModel, dictionary);
+}
+
+
+Foam::autoPtr<Foam::viscosityModel> Foam::viscosityModel::New
+(
+    const dictionary& dict
+)
+{
+    return selectModel<viscosityModel>(dict, "viscosity");
+}
+
+
+Foam::PtrList<Foam::viscosityModel> Foam::viscosityModel::NewList
+(
+    const dictionary& viscosityDict
+)
+{
+    PtrList<viscosityModel> models;
+    auto add = [&](const dictionary& d)
+    {
+        autoPtr<viscosityModel> m(New(d));
+        if (m->active()) models.append(m.ptr());
+    };
+
+    if (viscosityDict.found("type"))
+    {
+        add(viscosityDict);
+    }
+    else
+    {
+        for (const entry& e : viscosityDict)
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(viscosityDict)
+                    << "entry " << e.keyword() << " is not a model dictionary;"
+                    << " give `type` or named sub-dictionaries with a `type`"
+                    << exit(FatalIOError);
+            }
+            add(e.dict());
+        }
+    }
+    return models;
+}

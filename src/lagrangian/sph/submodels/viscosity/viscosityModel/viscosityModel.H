@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::viscosityModel
+
+Description
+    Base class of the SPH viscous accelerations. A cloud may combine several
+    (a physical one and an artificial stabiliser), given like fvOptions:
+
+        viscosity { type laminar; nu 1e-6; }             // one model
+        viscosity
+        {
+            water      { type laminar;    nu    1e-6; }
+            stabiliser { type artificial; alpha 0.02; }
+        }
+
+    `type none` (or an empty dictionary) adds nothing and costs nothing:
+    the cloud never loops for it.
+
+SourceFiles
+    viscosityModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef viscosityModel_H
+#define viscosityModel_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "PtrList.H"
+#include "runTimeSelectionTables.H"
+#include "sphFluidState.H"
+#include "sphKernelTable.H"
+
+namespace Foam
+{
+
+class viscosityModel
+{
+public:
+
+    TypeName("viscosityModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        viscosityModel,
+        dictionary,
+        (const dictionary& dict),
+        (dict)
+    );
+
+    explicit viscosityModel(const dictionary&) {}
+
+    static autoPtr<viscosityModel> New(const dictionary& dict);
+
+    //- All models of a `viscosity` entry, without the `none` ones
+    static PtrList<viscosityModel> NewList(const dictionary& viscosityDict);
+
+    virtual ~viscosityModel() = default;
+
+    //- False for `none`
+    virtual bool active() const { return true; }
+
+    //- Kinematic viscosity for the viscous time-step limit
+    virtual scalar nu() const { return 0; }
+
+    //- Add the viscous acceleration of every fluid particle
+    virtual void addAcceleration
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const scalar c0,
+        vectorField& a
+    ) const = 0;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,115 @@
+#include "wallSampler.H"
+#include "wallPolyPatch.H"
+#include "DynamicField.H"
+#include "SubField.H"
+
+Foam::labelList Foam::wallSampler::wallPatches(const polyMesh& mesh)
+{
+    DynamicList<label> walls;
+    forAll(mesh.boundaryMesh(), patchi)
+    {
+        if (isA<wallPolyPatch>(mesh.boundaryMesh()[patchi]))
+        {
+            walls.append(patchi);
+        }
+    }
+    return labelList(std::move(walls));
+}
+
+
+bool Foam::wallSampler::insideFace
+(
+    const point& p,
+    const point& c,
+    const vector& n,
+    const UList<point>& pts,
+    const scalar tol
+)
+{
+    // Fan of triangles round the face centre: p is inside one of them
+    forAll(pts, k)
+    {
+        const point& a = pts[k];
+        const point& b = pts[pts.fcIndex(k)];
+        const scalar area = ((a - c) ^ (b - c)) & n;
+        if (mag(area) < VSMALL) continue;
+        const scalar u = (((a - p) ^ (b - p)) & n)/area;
+        const scalar v = (((b - p) ^ (c - p)) & n)/area;
+        const scalar w = 1 - u - v;
+        if (u >= -tol && v >= -tol && w >= -tol) return true;
+    }
+    return false;
+}
+
+
+Foam::pointField Foam::wallSampler::sample
+(
+    const polyMesh& mesh,
+    const scalar spacing,
+    const label emptyDir,
+    const scalar midPlane
+)
+{
+    DynamicField<point> samples;
+    const pointField& meshPoints = mesh.points();
+
+    for (const label patchi : wallPatches(mesh))
+    {
+        const polyPatch& pp = mesh.boundaryMesh()[patchi];
+        forAll(pp, facei)
+        {
+            const pointField pts(pp[facei].points(meshPoints));
+            const point c = pp.faceCentres()[facei];
+            const vector n = normalised(pp.faceAreas()[facei]);
+
+            if (emptyDir >= 0)
+            {
+                // 2D: the face's in-plane tangent, sampled along one line
+                vector e(Zero);
+                e[emptyDir] = 1;
+                const vector t = normalised(n ^ e);
+                scalar s0 = GREAT, s1 = -GREAT;
+                for (const point& q : pts)
+                {
+                    s0 = min(s0, (q - c) & t);
+                    s1 = max(s1, (q - c) & t);
+                }
+                const label nk = max(label(1), label(round((s1 - s0)/spacing)));
+                const scalar ds = (s1 - s0)/nk;
+                for (label k = 0; k < nk; ++k)
+                {
+                    point q = c + (s0 + (k + 0.5)*ds)*t;
+                    q[emptyDir] = midPlane;
+                    samples.append(q);
+                }
+                continue;
+            }
+
+            // 3D: lattice in the face's own frame, kept if inside the face
+            const vector e1 = normalised(pts[1] - pts[0]);
+            const vector e2 = normalised(n ^ e1);
+            scalar a0 = GREAT, a1 = -GREAT, b0 = GREAT, b1 = -GREAT;
+            for (const point& q : pts)
+            {
+                a0 = min(a0, (q - c) & e1); a1 = max(a1, (q - c) & e1);
+                b0 = min(b0, (q - c) & e2); b1 = max(b1, (q - c) & e2);
+            }
+            const label na = max(label(1), label(round((a1 - a0)/spacing)));
+            const label nb = max(label(1), label(round((b1 - b0)/spacing)));
+            for (label i = 0; i < na; ++i)
+            {
+                for (label j = 0; j < nb; ++j)
+                {
+                    const point q =
+                        c + (a0 + (i + 0.5)*(a1 - a0)/na)*e1
+                          + (b0 + (j + 0.5)*(b1 - b0)/nb)*e2;
+                    if (insideFace(q, c, n, pts, 1e-9))
+                    {
+                        samples.append(q);
+                    }
+                }
+            }
+        }
+    }
+    return pointField(std::move(samples));
+}

@@ -1,0 +1,222 @@
+#!/usr/bin/python3
+"""Compare dam-break surge fronts with Martin & Moyce (1952): accuracy and cost.
+
+Usage: compareFronts.py RUN_DIR
+
+Cases are RUN_DIR/<tank>/<code>-a<N> (tank = tank4a | tank16a, N = cells or
+particles per a), each with front.csv (from surgeFront.py) and a log.interFoam
+or log.sphFoam giving the wall-clock time.  Per tank it prints a table and
+writes results.csv, front.png (Z against T) and errorVsTime.png (RMS error
+against wall-clock time).
+
+Dimensionless: T = t sqrt(2g/a), Z = x_front/a.  Errors are RMS in Z at the
+experiment's T values:
+  raw      simulated time origin as is;
+  aligned  simulated time shifted so that Z = 1.44 at T = 1.19: Martin & Moyce
+           could not time the release and fixed their origin that way;
+  diff     against the finest interFoam case of the same tank (raw time).
+In the 4a tank only T <= 3 and simulated Z < L/a - 0.1 count (before the
+front reaches the far wall).
+"""
+import csv
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+G, A = 9.81, 0.146
+TANKS = {'tank4a': (4.0, 3.0), 'tank16a': (16.0, np.inf)}   # L/a, max T
+PRIMARY = 'martinMoyce_a2.25in'
+T_ALIGN, Z_ALIGN = 1.19, 1.44
+HERE = os.path.dirname(os.path.abspath(__file__))
+EXP_CSV = os.path.join(HERE, '..', 'data', 'surge_front.csv')
+
+
+def dimensionless(t, x):
+    return np.asarray(t) * np.sqrt(2 * G / A), np.asarray(x) / A
+
+
+def read_experiment(path=EXP_CSV):
+    """{dataset: (T, Z)} from the csv (lines starting with # are comments)."""
+    data = {}
+    with open(path) as f:
+        for row in csv.DictReader(line for line in f if not line.startswith('#')):
+            data.setdefault(row['dataset'], []).append((float(row['T']),
+                                                        float(row['Z'])))
+    return {k: np.array(sorted(v)).T for k, v in data.items()}
+
+
+def read_front(case):
+    t, x = np.loadtxt(os.path.join(case, 'front.csv'), delimiter=',',
+                      skiprows=1, ndmin=2).T
+    return dimensionless(t, x)
+
+
+def wall_time(case):
+    """Last 'ClockTime = X s' of the solver log, NaN if none."""
+    for log in ('log.interFoam', 'log.sphFoam'):
+        path = os.path.join(case, log)
+        if os.path.exists(path):
+            with open(path) as f:
+                hits = re.findall(r'ClockTime\s*=\s*([\d.eE+-]+)\s*s', f.read())
+            if hits:
+                return float(hits[-1])
+    return np.nan
+
+
+def time_at(T, Z, z):
+    """First time the curve Z(T) reaches z (linear between samples)."""
+    k = np.argmax(Z >= z)
+    if Z[k] < z or k == 0:
+        return np.nan
+    return T[k - 1] + (z - Z[k - 1]) / (Z[k] - Z[k - 1]) * (T[k] - T[k - 1])
+
+
+def rms_at(T, Z, exp_T, exp_Z, zmax, tmax=np.inf):
+    """RMS of simulated minus experimental Z at the experiment's T values
+    inside the simulated range, T <= tmax and simulated Z < zmax."""
+    ok = (exp_T >= T[0]) & (exp_T <= T[-1]) & (exp_T <= tmax)
+    zs = np.interp(exp_T[ok], T, Z)
+    keep = zs < zmax
+    d = zs[keep] - exp_Z[ok][keep]
+    return (np.sqrt(np.mean(d**2)) if d.size else np.nan), d.size
+
+
+def rms_errors(T, Z, exp_T, exp_Z, zmax, tmax=np.inf):
+    """(raw RMS, aligned RMS, T shift) of a simulated front against the
+    experiment; the shift puts the simulated Z = 1.44 at T = 1.19."""
+    raw, _ = rms_at(T, Z, exp_T, exp_Z, zmax, tmax)
+    shift = T_ALIGN - time_at(T, Z, Z_ALIGN)
+    aligned, _ = rms_at(T + shift, Z, exp_T, exp_Z, zmax, tmax)
+    return raw, aligned, shift
+
+
+def rms_difference(T1, Z1, T2, Z2, sample_T):
+    """RMS of Z1 - Z2 at sample_T values inside both curves' T ranges."""
+    s = sample_T[(sample_T >= max(T1[0], T2[0])) & (sample_T <= min(T1[-1], T2[-1]))]
+    if s.size == 0:
+        return np.nan
+    return np.sqrt(np.mean((np.interp(s, T1, Z1) - np.interp(s, T2, Z2))**2))
+
+
+def find_cases(run_dir):
+    """{tank: [(code, N, path)]} for RUN_DIR/<tank>/<code>-a<N>/front.csv."""
+    found = {}
+    for tank in TANKS:
+        for path in sorted(glob.glob(os.path.join(run_dir, tank, '*-a*'))):
+            m = re.fullmatch(r'(.+)-a(\d+)', os.path.basename(path))
+            if not (m and os.path.isdir(path)):
+                continue
+            if not os.path.exists(os.path.join(path, 'front.csv')):
+                print(f'warning: {path}: no front.csv (run surgeFront.py), skipped',
+                      file=sys.stderr)
+                continue
+            found.setdefault(tank, []).append((m.group(1), int(m.group(2)), path))
+    return found
+
+
+def analyse_tank(tank, cases, exp):
+    """One result dict per case, sorted by code then N."""
+    L, tmax = TANKS[tank]
+    eT, eZ = exp[PRIMARY]
+    rows = []
+    for code, N, path in sorted(cases):
+        T, Z = read_front(path)
+        raw, aligned, shift = rms_errors(T, Z, eT, eZ, L - 0.1, tmax)
+        rows.append(dict(tank=tank, code=code, N=N, wall_s=wall_time(path),
+                         raw_rms=raw, aligned_rms=aligned, T_shift=shift,
+                         T=T, Z=Z))
+    ref = [r for r in rows if r['code'] == 'interFoam']
+    ref = max(ref, key=lambda r: r['N']) if ref else None
+    for r in rows:
+        r['diff_finest_interFoam'] = (rms_difference(r['T'], r['Z'], ref['T'],
+                                                     ref['Z'], eT)
+                                      if ref else np.nan)
+    return rows
+
+
+COLUMNS = ['tank', 'code', 'N', 'wall_s', 'raw_rms', 'aligned_rms',
+           'diff_finest_interFoam', 'T_shift']
+
+
+def write_results(rows, path):
+    with open(path, 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(COLUMNS)
+        for r in rows:
+            w.writerow([r[c] if isinstance(r[c], (str, int)) else f'{r[c]:.4g}'
+                        for c in COLUMNS])
+
+
+def plot_tank(rows, exp, tank, out_dir):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for r in rows:
+        ax.plot(r['T'], r['Z'], label=f"{r['code']} a/{r['N']}")
+    for (name, (T, Z)), mk in zip(sorted(exp.items()), 'osd^v'):
+        ax.plot(T, Z, mk, mfc='none' if name != PRIMARY else None,
+                color='k', label=name)
+    L, tmax = TANKS[tank]
+    ax.set(xlabel=r'$T = t\sqrt{2g/a}$', ylabel=r'$Z = x_{front}/a$',
+           title=f'Dam-break surge front, {tank} (raw time origin)',
+           xlim=(0, max(r['T'][-1] for r in rows)), ylim=(0.8, L + 0.2))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.savefig(os.path.join(out_dir, 'front.png'), dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for i, code in enumerate(sorted({r['code'] for r in rows})):
+        rs = sorted((r for r in rows if r['code'] == code
+                     and np.isfinite(r['wall_s'])), key=lambda r: r['wall_s'])
+        if not rs:
+            continue
+        w = [r['wall_s'] for r in rs]
+        c = f'C{i}'
+        ax.plot(w, [r['aligned_rms'] for r in rs], 'o-', color=c,
+                label=f'{code}, aligned')
+        ax.plot(w, [r['raw_rms'] for r in rs], 's--', color=c, mfc='none',
+                label=f'{code}, raw')
+        for r in rs:
+            for key in ('aligned_rms', 'raw_rms'):
+                ax.annotate(f"a/{r['N']}", (r['wall_s'], r[key]), fontsize=8,
+                            textcoords='offset points', xytext=(4, 4))
+    ax.set_xscale('log')
+    ax.set(xlabel='wall-clock time [s]', ylabel='RMS error in Z',
+           title=f'Speed against accuracy, {tank} (vs {PRIMARY})')
+    ax.grid(alpha=0.3, which='both')
+    ax.legend(fontsize=8)
+    fig.savefig(os.path.join(out_dir, 'errorVsTime.png'), dpi=120)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    run_dir = sys.argv[1]
+    found = find_cases(run_dir)
+    if not found:
+        sys.exit(f'compareFronts: no cases RUN_DIR/{{tank4a,tank16a}}/<code>-a<N> '
+                 f'with front.csv under {run_dir}')
+    exp = read_experiment()
+    print(f"{'tank':8} {'code':10} {'N':>4} {'wall s':>8} {'raw RMS':>8} "
+          f"{'aligned':>8} {'diff vs finest interFoam':>25}")
+    for tank, cases in found.items():
+        rows = analyse_tank(tank, cases, exp)
+        for r in rows:
+            print(f"{tank:8} {r['code']:10} {r['N']:4d} {r['wall_s']:8.1f} "
+                  f"{r['raw_rms']:8.3f} {r['aligned_rms']:8.3f} "
+                  f"{r['diff_finest_interFoam']:25.3f}")
+        out_dir = os.path.join(run_dir, tank)
+        write_results(rows, os.path.join(out_dir, 'results.csv'))
+        plot_tank(rows, exp, tank, out_dir)
+        print(f'  -> {out_dir}/results.csv, front.png, errorVsTime.png')
+
+
+if __name__ == '__main__':
+    main()
