@@ -47,18 +47,6 @@ struct seeds
     DynamicList<scalar> m;
 };
 
-//- Kernel sum over a full lattice around one point (d = 2 or 3)
-scalar latticeSum(const sphKernel& W, const scalar dx, const scalar h, const label nDim)
-{
-    const label n = label(ceil(sphKernel::kappa*h/dx)) + 1;
-    scalar sum = 0;
-    for (label i = -n; i <= n; ++i)
-        for (label j = -n; j <= n; ++j)
-            for (label k = (nDim == 3 ? -n : 0); k <= (nDim == 3 ? n : 0); ++k)
-                sum += W.W(dx*Foam::sqrt(scalar(i*i + j*j + k*k)), h);
-    return sum;
-}
-
 } // End anonymous namespace
 
 
@@ -121,7 +109,7 @@ int main(int argc, char *argv[])
     (
         sphKernel::New(cloudDict.subDict("kernel"), nDim)
     );
-    const scalar mLattice = rho0/latticeSum(*kernel, dx, h, nDim);
+    const scalar mLattice = kernel->latticeMass(rho0, dx, h);
 
     const latticeType lattice =
         latticeNames.getOrDefault("lattice", initDict, latticeType::cartesian);

@@ -55,7 +55,12 @@ def read_front(case):
 
 
 def wall_time(case):
-    """Last 'ClockTime = X s' of the solver log, NaN if none."""
+    """Solver wall seconds: the wallTime file runCase writes, else the
+    last 'ClockTime = X s' of the solver log, NaN if none."""
+    path = os.path.join(case, 'wallTime')
+    if os.path.exists(path):
+        with open(path) as f:
+            return float(f.read())
     for log in ('log.interFoam', 'log.sphFoam'):
         path = os.path.join(case, log)
         if os.path.exists(path):

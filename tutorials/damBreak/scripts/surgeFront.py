@@ -19,59 +19,10 @@ import sys
 
 import numpy as np
 
-FLOAT = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
-
-
-def time_dirs(case):
-    """(time, path) of the numeric time directories, in time order."""
-    out = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue            # 0.orig, constant, system, VTK, ...
-        if os.path.isdir(os.path.join(case, name)):
-            out.append((t, os.path.join(case, name)))
-    return sorted(out)
-
-
-def _list_body(text, start):
-    """The '( ... )' list that starts at or after index start, as text."""
-    i = text.index('(', start)
-    j = text.rindex(')')        # last ')' closes the list (footer is comments)
-    return text[i + 1:j]
-
-
-def read_internal_field(path, ncomp=1, ncells=None):
-    """internalField of an ascii volScalarField/volVectorField file.
-
-    Handles 'uniform v', 'nonuniform List<T> N ( ... )' and OpenFOAM's
-    compact all-equal form 'List<T> N{v}'.  ncells expands uniform fields.
-    """
-    with open(path) as f:
-        text = f.read()
-    k = text.index('internalField')
-    head = text[k:k + 200]
-    m = re.match(r'internalField\s+uniform\s+\(?\s*([^;]*?)\s*\)?\s*;', head)
-    if m:
-        v = np.array(m.group(1).split(), float)
-        return np.tile(v, (ncells or 1, 1)).squeeze()
-    m = re.match(r'internalField\s+nonuniform\s+List<\w+>\s+(\d+)\s*'
-                 r'(\{[^}]*\})?', head)
-    if not m:
-        raise ValueError(f'{path}: cannot parse internalField')
-    n = int(m.group(1))
-    if m.group(2):              # N{v}: all equal
-        v = np.array(m.group(2).strip('{}() ').split(), float)
-        return np.tile(v, (n, 1)).squeeze()
-    # The boundaryField follows the internal list, so cut at 'boundaryField'
-    b = text.index('boundaryField', k)
-    body = _list_body(text[:b], k + m.end())
-    vals = np.array(body.replace('(', ' ').replace(')', ' ').split(), float)
-    if vals.size < n * ncomp:
-        raise ValueError(f'{path}: expected {n} values, found {vals.size}')
-    return vals[:n * ncomp].reshape(n, ncomp).squeeze()
-
+# The project's shared readers (etc/python); SPH_PROJECT_DIR comes from etc/bashrc
+sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
+from foamio import time_dirs, read_internal_field, read_positions  # noqa: E402
 
 def front_interfoam(x, alpha, dx):
     """Front along one row of cells (x sorted): where alpha crosses 0.5."""
@@ -100,22 +51,6 @@ def interfoam_fronts(case):
             alpha = read_internal_field(f, ncells=len(C))
             out.append((t, front_interfoam(x, alpha[row], dx)))
     return out
-
-
-def read_positions(path):
-    """(n, 3) particle positions from an old-format ascii positions file."""
-    with open(path) as f:
-        text = f.read()
-    m = re.search(r'\}\s*(?://[^\n]*\s*)*(\d+)\s*\(', text)  # after FoamFile
-    if not m:
-        return np.zeros((0, 3))
-    n = int(m.group(1))
-    body = _list_body(text, m.end() - 1)
-    # each line '(x y z) celli': drop the brackets, read 4 numbers per line
-    vals = np.array(body.replace('(', ' ').replace(')', ' ').split(), float)
-    if vals.size != 4 * n:
-        raise ValueError(f'{path}: expected {n} particles, found {vals.size / 4}')
-    return vals.reshape(n, 4)[:, :3]
 
 
 def estimate_dx(p, sample=2000):

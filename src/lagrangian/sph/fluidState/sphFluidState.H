@@ -49,13 +49,23 @@ public:
         neighbourList fluidNbr;
         neighbourList wallNbr;
 
+        //- Per fluid pair k: (dW/dr)/r at h_ij, so grad W_ij = gradW[k] r_ij.
+        //  Filled with the density sum, so the force loops of every model
+        //  need no square root or kernel lookup
+        scalarField gradW;
+
     // Boundary particles (static)
 
         pointField xb;
         scalarField hb;
 
-        //- Akinci's psi = rho0 * V_b: the mass a boundary particle stands for
-        scalarField psib;
+        //- The mass each boundary particle stands for (Akinci: psi)
+        scalarField mb;
+
+        //- Pressure and density of boundary particles, where the model
+        //  gives them (Adami et al. 2012)
+        scalarField pb;
+        scalarField rhob;
 
 
     label size() const { return x.size(); }

@@ -19,12 +19,13 @@ Foam::FixedList<Foam::label, 3> Foam::cellGrid::cellCoord(const point& p) const
 void Foam::cellGrid::reset
 (
     const boundBox& box,
-    const scalar cellSize,
+    const scalar support,
     const Vector<label>& solD
 )
 {
-    cellSize_ = cellSize;
-    invCellSize_ = 1/cellSize;
+    support_ = support;
+    cellSize_ = support/reach_;
+    invCellSize_ = 1/cellSize_;
     origin_ = box.min();
     for (direction d = 0; d < 3; ++d)
     {

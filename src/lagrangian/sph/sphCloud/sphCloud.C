@@ -14,6 +14,14 @@ Foam::sphCloud::pressureGradientNames
 });
 
 
+const Foam::Enum<Foam::sphCloud::densityForm>
+Foam::sphCloud::densityNames
+({
+    { densityForm::summation, "summation" },
+    { densityForm::continuity, "continuity" },
+});
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sphCloud::sphCloud
@@ -45,9 +53,27 @@ Foam::sphCloud::sphCloud
             "pressureGradient", dict_, pressureGradientForm::monaghan
         )
     ),
+    density_
+    (
+        densityNames.getOrDefault("density", dict_, densityForm::summation)
+    ),
     eulerianOutput_(dict_.getOrDefault<bool>("eulerianOutput", false)),
+    dampingEndTime_(0),
+    dampingTimeScale_(GREAT),
     nLost_(0)
 {
+    if (dict_.found("damping"))
+    {
+        const dictionary& d = dict_.subDict("damping");
+        dampingEndTime_ = d.get<scalar>("endTime");
+        dampingTimeScale_ = d.get<scalar>("timeScale");
+        if (dampingTimeScale_ <= 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "timeScale must be positive" << exit(FatalIOError);
+        }
+    }
+
     // Cloud reads only the positions; the particle fields are ours to read
     sphParticle::readFields(static_cast<Cloud<sphParticle>&>(*this));
     setGeometry();
@@ -77,9 +103,12 @@ Foam::sphCloud::sphCloud
             << exit(FatalIOError);
     }
 
-    // Fluid spacing from the particle mass, for the boundary sampling
+    // Fluid lattice spacing from the particle mass, for the boundary
     const scalar dx =
-        pow(gAverage(state_.m)/eos_->rho0(), 1.0/state_.nDim);
+        kernel_->latticeSpacing
+        (
+            gAverage(state_.m), eos_->rho0(), gAverage(state_.h)
+        );
     boundary_->initialise(state_, *W_, dx, eos_->rho0());
 
     // Accelerations are part of the state: recompute only at a fresh start
@@ -87,6 +116,12 @@ Foam::sphCloud::sphCloud
     if (gSumMag(state_.a) == 0)
     {
         computeAccelerations();
+    }
+    else
+    {
+        // Neighbours and pair gradients for the first drift
+        updateNeighbours();
+        computeDensity();
     }
 
     Info<< "SPH cloud " << cloudName << ": " << state_.size()
@@ -160,7 +195,7 @@ void Foam::sphCloud::readState()
 void Foam::sphCloud::updateNeighbours()
 {
     const scalar support = sphKernel::kappa*max(state_.h);
-    if (support > grid_.cellSize()*(1 + 1e-12) || grid_.nCells() <= 1)
+    if (support > grid_.support()*(1 + 1e-12) || grid_.nCells() <= 1)
     {
         grid_.reset(domain_, support, mesh_.solutionD());
     }
@@ -182,6 +217,8 @@ void Foam::sphCloud::computeDensity()
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
     const label n = s.size();
+    state_.gradW.setSize(s.fluidNbr.nPairs());
+    scalarField& gradW = state_.gradW;
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
@@ -189,11 +226,14 @@ void Foam::sphCloud::computeDensity()
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
             const label j = s.fluidNbr[k];
-            rho += s.m[j]*W.W(mag(s.x[i] - s.x[j]), 0.5*(s.h[i] + s.h[j]));
+            const scalar r = mag(s.x[i] - s.x[j]);
+            const scalar hij = 0.5*(s.h[i] + s.h[j]);
+            rho += s.m[j]*W.W(r, hij);
+            gradW[k] = r > VSMALL ? W.dWdr(r, hij)/r : 0;
         }
-        state_.rho[i] = rho;
+        if (density_ == densityForm::summation) state_.rho[i] = rho;
     }
-    if (boundary_->active())
+    if (density_ == densityForm::summation && boundary_->active())
     {
         boundary_->addDensity(state_, W, state_.rho);
     }
@@ -204,7 +244,6 @@ template<class Coeff>
 void Foam::sphCloud::addPressureAcceleration(const Coeff& coeff)
 {
     const sphFluidState& s = state_;
-    const sphKernelTable& W = *W_;
     const label n = s.size();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
@@ -213,10 +252,7 @@ void Foam::sphCloud::addPressureAcceleration(const Coeff& coeff)
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
             const label j = s.fluidNbr[k];
-            const vector rij = s.x[i] - s.x[j];
-            const scalar r = mag(rij);
-            if (r < VSMALL) continue;
-            ai -= coeff(i, j)*W.dWdr(r, 0.5*(s.h[i] + s.h[j]))/r*rij;
+            ai -= coeff(i, j)*s.gradW[k]*(s.x[i] - s.x[j]);
         }
         state_.a[i] += ai;
     }
@@ -234,6 +270,10 @@ void Foam::sphCloud::computeAccelerations()
     }
     computeDensity();
     eos_->correct(state_.rho, state_.p);
+    if (boundary_->active())
+    {
+        boundary_->correct(state_, *W_, *eos_, g_);
+    }
 
     state_.a = g_;
     const sphFluidState& s = state_;
@@ -289,8 +329,39 @@ void Foam::sphCloud::kick(const scalar dt)
 }
 
 
+void Foam::sphCloud::integrateDensity(const scalar dt)
+{
+    const sphFluidState& s = state_;
+    const label n = s.size();
+    scalarField drhodt(n, Zero);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar sum = 0;
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const label j = s.fluidNbr[k];
+            sum += s.m[j]*s.gradW[k]*((s.U[i] - s.U[j]) & (s.x[i] - s.x[j]));
+        }
+        drhodt[i] = sum;
+    }
+    if (boundary_->active())
+    {
+        boundary_->addDensityRate(state_, *W_, drhodt);
+    }
+    state_.rho += dt*drhodt;
+}
+
+
 void Foam::sphCloud::drift(const scalar dt)
 {
+    // Density is a position-like variable: it moves with the half-step
+    // velocity on the neighbour lists of the start of the step
+    if (density_ == densityForm::continuity)
+    {
+        integrateDensity(dt);
+    }
+
     const label n = state_.size();
     const wallReflection& walls = *walls_;
     #pragma omp parallel for schedule(static)
@@ -306,6 +377,11 @@ void Foam::sphCloud::drift(const scalar dt)
 void Foam::sphCloud::evolve(const scalar dt)
 {
     integrator_->step(*this, dt);
+
+    if (mesh_.time().value() <= dampingEndTime_)
+    {
+        state_.U *= exp(-dt/dampingTimeScale_);
+    }
 
     if (mesh_.time().writeTime())
     {

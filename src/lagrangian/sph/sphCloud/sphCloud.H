@@ -15,7 +15,9 @@ Description
     One step (computeAccelerations): sort the particles by grid cell,
     find neighbours, update h, sum density (fluid + boundary), pressure
     from the equation of state, then pressure, viscous, boundary and body
-    accelerations.
+    accelerations. With `density continuity;` the density is a state
+    integrated with the positions in the drift instead (leapfrog on (x, rho)).
+    An optional `damping` dictionary settles a scene at rest first.
 
 SourceFiles
     sphCloud.C
@@ -41,6 +43,8 @@ SourceFiles
 #include "smoothingLengthModel.H"
 #include "sphIntegrator.H"
 #include "wallReflection.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 
 namespace Foam
 {
@@ -54,6 +58,11 @@ public:
     //- Symmetric pressure-gradient forms
     enum class pressureGradientForm { monaghan, mueller2003 };
     static const Enum<pressureGradientForm> pressureGradientNames;
+
+    //- Density from the kernel sum of positions, or integrated from the
+    //  continuity equation (full density at a free surface)
+    enum class densityForm { summation, continuity };
+    static const Enum<densityForm> densityNames;
 
 private:
 
@@ -74,8 +83,20 @@ private:
     autoPtr<sphIntegrator> integrator_;
     autoPtr<wallReflection> walls_;
 
+    //- Cell search with face planes (cheap, exact for convex cells); the
+    //  mesh's tet-based tree is the fallback
+    mutable autoPtr<indexedOctree<treeDataCell>> cellTree_;
+
     pressureGradientForm pressureGradient_;
+    densityForm density_;
     bool eulerianOutput_;
+
+    //- Optional settling (dynamic relaxation): velocities decay with time
+    //  scale dampingTimeScale_ until dampingEndTime_, so a column released
+    //  from an uncompressed lattice comes to rest without a long acoustic
+    //  ring-down. `damping { endTime 1; timeScale 0.02; }`
+    scalar dampingEndTime_;
+    scalar dampingTimeScale_;
 
     //- Particles found outside the mesh at write times (must stay 0)
     label nLost_;
@@ -91,7 +112,14 @@ private:
         //- Cell sort, fluid and wall neighbour lists
         void updateNeighbours();
 
+        //- Pair kernel gradients and, for summation, the density
         void computeDensity();
+
+        //- Continuity: rho += dt sum_j m_j v_ij . grad W_ij (+ walls)
+        void integrateDensity(const scalar dt);
+
+        //- Cell containing p, -1 if outside the mesh
+        label findCell(const point& p) const;
 
         template<class Coeff>
         void addPressureAcceleration(const Coeff& coeff);

@@ -3,6 +3,26 @@
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 
+Foam::label Foam::sphCloud::findCell(const point& p) const
+{
+    if (!cellTree_.valid())
+    {
+        treeBoundBox bb(mesh_.points());
+        bb.inflate(1e-6);
+        cellTree_.reset
+        (
+            new indexedOctree<treeDataCell>
+            (
+                treeDataCell(true, mesh_, polyMesh::FACE_PLANES),
+                bb, 8, 10, 5.0
+            )
+        );
+    }
+    const label celli = cellTree_->findInside(p);
+    return celli >= 0 ? celli : mesh_.cellTree().findInside(p);
+}
+
+
 void Foam::sphCloud::storeParticles()
 {
     clear();
@@ -10,7 +30,7 @@ void Foam::sphCloud::storeParticles()
     DynamicList<label> lost;
     forAll(s.x, i)
     {
-        const label celli = mesh_.cellTree().findInside(s.x[i]);
+        const label celli = findCell(s.x[i]);
         if (celli < 0)
         {
             lost.append(i);

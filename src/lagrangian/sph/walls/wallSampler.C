@@ -2,6 +2,9 @@
 #include "wallPolyPatch.H"
 #include "DynamicField.H"
 #include "SubField.H"
+#include "triPointRef.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 
 Foam::labelList Foam::wallSampler::wallPatches(const polyMesh& mesh)
 {
@@ -112,4 +115,70 @@ Foam::pointField Foam::wallSampler::sample
         }
     }
     return pointField(std::move(samples));
+}
+
+
+Foam::pointField Foam::wallSampler::layers
+(
+    const polyMesh& mesh,
+    const scalar dx,
+    const scalar thickness,
+    const label emptyDir,
+    const scalar midPlane
+)
+{
+    // Wall faces as triangles round their centres
+    DynamicList<FixedList<point, 3>> tris;
+    const pointField& pts = mesh.points();
+    for (const label patchi : wallPatches(mesh))
+    {
+        const polyPatch& pp = mesh.boundaryMesh()[patchi];
+        forAll(pp, facei)
+        {
+            const face& f = pp[facei];
+            forAll(f, k)
+            {
+                tris.append
+                (
+                    FixedList<point, 3>
+                    ({pp.faceCentres()[facei], pts[f[k]], pts[f[f.fcIndex(k)]]})
+                );
+            }
+        }
+    }
+
+    const boundBox& bb = mesh.bounds();
+    const point origin = bb.min() + 0.5*dx*vector::one;
+    FixedList<label, 3> lo, hi;
+    for (direction d = 0; d < 3; ++d)
+    {
+        lo[d] = label(floor((bb.min()[d] - thickness - origin[d])/dx));
+        hi[d] = label(ceil((bb.max()[d] + thickness - origin[d])/dx));
+        if (d == emptyDir) lo[d] = hi[d] = 0;
+    }
+
+    DynamicField<point> out;
+    FixedList<label, 3> ijk;
+    for (ijk[2] = lo[2]; ijk[2] <= hi[2]; ++ijk[2])
+    for (ijk[1] = lo[1]; ijk[1] <= hi[1]; ++ijk[1])
+    for (ijk[0] = lo[0]; ijk[0] <= hi[0]; ++ijk[0])
+    {
+        point p;
+        for (direction d = 0; d < 3; ++d)
+        {
+            p[d] = d == emptyDir ? midPlane : origin[d] + ijk[d]*dx;
+        }
+        if (mesh.cellTree().findInside(p) >= 0) continue;
+
+        // Brute force over the wall triangles: done once, at start-up
+        scalar d2 = GREAT;
+        for (const FixedList<point, 3>& t : tris)
+        {
+            const point q =
+                triPointRef(t[0], t[1], t[2]).nearestPoint(p).rawPoint();
+            d2 = min(d2, magSqr(p - q));
+        }
+        if (d2 < sqr(thickness)) out.append(p);
+    }
+    return pointField(std::move(out));
 }

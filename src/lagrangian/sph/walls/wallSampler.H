@@ -38,6 +38,19 @@ public:
         const scalar midPlane
     );
 
+    //- Lattice points (spacing dx, aligned with sphInit's fluid lattice:
+    //  origin at the mesh's lower corner + dx/2) outside the mesh within
+    //  distance thickness of a wall face: dummy-particle layers behind the
+    //  walls, corners filled, for any mesh
+    static pointField layers
+    (
+        const polyMesh& mesh,
+        const scalar dx,
+        const scalar thickness,
+        const label emptyDir,
+        const scalar midPlane
+    );
+
     //- True if p (on the face plane) lies inside the face polygon
     static bool insideFace
     (

@@ -53,7 +53,7 @@ void Foam::boundaryModels::akinci2012::initialise
 
     neighbourList self;
     grid_.neighbours(s.xb, s.hb, s.xb, s.hb, sphKernel::kappa, false, self);
-    s.psib.setSize(s.xb.size());
+    s.mb.setSize(s.xb.size());
     forAll(s.xb, b)
     {
         scalar sumW = 0;
@@ -61,12 +61,12 @@ void Foam::boundaryModels::akinci2012::initialise
         {
             sumW += W.W(mag(s.xb[b] - s.xb[self[k]]), h);
         }
-        s.psib[b] = rho0/sumW;
+        s.mb[b] = rho0/sumW;
     }
 
     const scalar gamma =
         psiFactor_ > 0 ? psiFactor_ : restCalibration(W, fluidSpacing, dx, h, s.nDim);
-    s.psib *= gamma;
+    s.mb *= gamma;
     Info<< "    akinci2012: " << s.xb.size() << " boundary particles, spacing "
         << dx << ", volume factor " << gamma << endl;
 }
@@ -111,28 +111,6 @@ void Foam::boundaryModels::akinci2012::findNeighbours(sphFluidState& s) const
 }
 
 
-void Foam::boundaryModels::akinci2012::addDensity
-(
-    const sphFluidState& s,
-    const sphKernelTable& W,
-    scalarField& rho
-) const
-{
-    const label n = s.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        scalar sum = 0;
-        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
-        {
-            const label b = s.wallNbr[k];
-            sum += s.psib[b]*W.W(mag(s.x[i] - s.xb[b]), 0.5*(s.h[i] + s.hb[b]));
-        }
-        rho[i] += sum;
-    }
-}
-
-
 void Foam::boundaryModels::akinci2012::addAcceleration
 (
     const sphFluidState& s,
@@ -153,7 +131,7 @@ void Foam::boundaryModels::akinci2012::addAcceleration
             const vector rib = s.x[i] - s.xb[b];
             const scalar r = mag(rib);
             if (r < VSMALL) continue;
-            ai -= s.psib[b]*pi*W.dWdr(r, 0.5*(s.h[i] + s.hb[b]))/r*rib;
+            ai -= s.mb[b]*pi*W.dWdr(r, 0.5*(s.h[i] + s.hb[b]))/r*rib;
         }
         a[i] += ai;
     }

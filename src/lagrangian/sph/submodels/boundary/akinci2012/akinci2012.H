@@ -71,13 +71,6 @@ public:
 
     virtual void findNeighbours(sphFluidState& s) const;
 
-    virtual void addDensity
-    (
-        const sphFluidState& s,
-        const sphKernelTable& W,
-        scalarField& rho
-    ) const;
-
     virtual void addAcceleration
     (
         const sphFluidState& s,

@@ -23,6 +23,7 @@ SourceFiles
 #include "polyMesh.H"
 #include "sphFluidState.H"
 #include "sphKernelTable.H"
+#include "equationOfState.H"
 
 namespace Foam
 {
@@ -55,7 +56,7 @@ public:
     //- False for `none`: the cloud then skips every boundary call
     virtual bool active() const { return true; }
 
-    //- Create the boundary particles in s (xb, hb, psib)
+    //- Create the boundary particles in s (xb, hb, mb)
     virtual void initialise
     (
         sphFluidState& s,
@@ -64,15 +65,37 @@ public:
         const scalar rho0
     ) = 0;
 
+    //- Update the boundary particles' own state once the fluid pressure
+    //  is known (e.g. pressure extrapolation); nothing by default
+    virtual void correct
+    (
+        sphFluidState& s,
+        const sphKernelTable& W,
+        const equationOfState& eos,
+        const vector& g
+    ) const
+    {}
+
     //- Fill s.wallNbr for the current fluid positions
     virtual void findNeighbours(sphFluidState& s) const = 0;
 
-    virtual void addDensity
+    //- Add sum_b m_b W_ib to the fluid densities (every model with
+    //  boundary particles: their mass is s.mb)
+    void addDensity
     (
         const sphFluidState& s,
         const sphKernelTable& W,
         scalarField& rho
-    ) const = 0;
+    ) const;
+
+    //- Add the walls' share of the continuity equation,
+    //  sum_b m_b (v_i - v_b) . grad W_ib with resting walls (v_b = 0)
+    void addDensityRate
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        scalarField& drhodt
+    ) const;
 
     virtual void addAcceleration
     (

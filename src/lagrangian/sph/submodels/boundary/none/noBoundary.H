@@ -40,12 +40,6 @@ public:
 
     virtual void findNeighbours(sphFluidState&) const {}
 
-    virtual void addDensity
-    (
-        const sphFluidState&, const sphKernelTable&, scalarField&
-    ) const
-    {}
-
     virtual void addAcceleration
     (
         const sphFluidState&, const sphKernelTable&, vectorField&

@@ -56,6 +56,9 @@ public:
     //- Pressure at density rho, before clamping
     virtual scalar pressure(const scalar rho) const = 0;
 
+    //- Density at pressure p (the inverse of pressure)
+    virtual scalar density(const scalar p) const = 0;
+
     //- Reference sound speed (time step and artificial viscosity)
     virtual scalar c0() const = 0;
 

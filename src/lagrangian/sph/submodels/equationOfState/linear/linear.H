@@ -40,6 +40,11 @@ public:
         return k_*(rho - rho0_);
     }
 
+    virtual scalar density(const scalar p) const
+    {
+        return rho0_ + p/k_;
+    }
+
     virtual scalar c0() const
     {
         return sqrt(k_);

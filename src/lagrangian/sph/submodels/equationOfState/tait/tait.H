@@ -42,6 +42,11 @@ public:
         return B_*(pow(r, gamma_) - 1);
     }
 
+    virtual scalar density(const scalar p) const
+    {
+        return rho0_*pow(max(p/B_ + 1, SMALL), 1/gamma_);
+    }
+
     virtual scalar c0() const
     {
         return c0_;

@@ -49,3 +49,34 @@ Foam::vector Foam::sphKernel::gradW(const vector& rij, const scalar h) const
     const scalar r = mag(rij);
     return r > VSMALL ? dWdr(r, h)/r*rij : vector::zero;
 }
+
+
+Foam::scalar Foam::sphKernel::latticeSum(const scalar dx, const scalar h) const
+{
+    const label n = label(ceil(kappa*h/dx)) + 1;
+    const label nk = nDim_ == 3 ? n : 0;
+    scalar sum = 0;
+    for (label i = -n; i <= n; ++i)
+        for (label j = -n; j <= n; ++j)
+            for (label k = -nk; k <= nk; ++k)
+                sum += W(dx*Foam::sqrt(scalar(i*i + j*j + k*k)), h);
+    return sum;
+}
+
+
+Foam::scalar Foam::sphKernel::latticeSpacing
+(
+    const scalar m,
+    const scalar rho0,
+    const scalar h
+) const
+{
+    // m = rho0 dx^d/S(dx) with S = latticeSum dx^d close to 1 and slowly
+    // varying: a fixed-point iteration converges in a few steps
+    scalar dx = pow(m/rho0, 1.0/nDim_);
+    for (label iter = 0; iter < 20; ++iter)
+    {
+        dx = pow(m*latticeSum(dx, h)*powInt(dx, nDim_)/rho0, 1.0/nDim_);
+    }
+    return dx;
+}

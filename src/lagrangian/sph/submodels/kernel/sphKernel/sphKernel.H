@@ -95,6 +95,22 @@ public:
         virtual scalar lapW(const scalar r, const scalar h) const;
 
         vector gradW(const vector& rij, const scalar h) const;
+
+
+    // Lattices
+
+        //- Kernel sum over a full square/cubic lattice of spacing dx
+        //  around one of its points
+        scalar latticeSum(const scalar dx, const scalar h) const;
+
+        //- Mass that gives rho0 by summation on that lattice
+        scalar latticeMass(const scalar rho0, const scalar dx, const scalar h) const
+        {
+            return rho0/latticeSum(dx, h);
+        }
+
+        //- The lattice spacing of particles of mass m (latticeMass inverted)
+        scalar latticeSpacing(const scalar m, const scalar rho0, const scalar h) const;
 };
 
 

@@ -54,8 +54,8 @@ public:
     {
         for (label i = 0; i <= n; ++i)
         {
-            // The viscosity kernel is singular at 0: sample just off it
-            const scalar q = max(i*dq_, 1e-3*dq_);
+            // Exactly at the nodes, q = 0 included (self density)
+            const scalar q = i*dq_;
             W_[i] = k.W(q, 1);
             dWdr_[i] = k.dWdr(q, 1);
             lapW_[i] = k.lapW(q, 1);

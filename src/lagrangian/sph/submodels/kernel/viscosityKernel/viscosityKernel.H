@@ -57,6 +57,18 @@ public:
         return 0.25*(-3*s + 2 + 1/(s*s*s));
     }
 
+    //- Closed form: f'' + (d-1) f'/q cancels badly near q = 0 in 3D,
+    //  where it is 1.5 (1 - q/2) (Mueller's 45/(pi R^6)(R - r))
+    virtual scalar lapW(const scalar r, const scalar h) const
+    {
+        const scalar q = r/h;
+        if (q >= 2) return 0;
+        const scalar s = max(0.5*q, SMALL);
+        const scalar lap =
+            nDim_ == 3 ? 1.5*(1 - s) : 0.25*(4 - 4.5*s + 0.5/(s*s*s));
+        return sigma()/powInt(h, nDim_ + 2)*lap;
+    }
+
     virtual scalar sigma() const
     {
         return nDim_ == 2 ? 10.0/(3.0*constant::mathematical::pi*4.0) : 15.0/(2.0*constant::mathematical::pi*8.0);

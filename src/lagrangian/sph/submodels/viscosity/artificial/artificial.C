@@ -28,7 +28,7 @@ Foam::viscosityModels::artificial::artificial(const dictionary& dict)
 void Foam::viscosityModels::artificial::addAcceleration
 (
     const sphFluidState& s,
-    const sphKernelTable& W,
+    const sphKernelTable&,
     const scalar c0,
     vectorField& a
 ) const
@@ -42,16 +42,14 @@ void Foam::viscosityModels::artificial::addAcceleration
         {
             const label j = s.fluidNbr[k];
             const vector rij = s.x[i] - s.x[j];
-            const scalar vr = (s.U[i] - s.U[j]) & rij;
-            if (vr >= 0) continue;
-
-            const scalar r2 = magSqr(rij);
-            const scalar r = sqrt(r2);
+            // Only approaching pairs (v.r < 0); branch-free, as the sign
+            // is unpredictable pair to pair
+            const scalar vr = min((s.U[i] - s.U[j]) & rij, scalar(0));
             const scalar hij = 0.5*(s.h[i] + s.h[j]);
-            const scalar mu = hij*vr/(r2 + 0.01*hij*hij);
+            const scalar mu = hij*vr/(magSqr(rij) + 0.01*hij*hij);
             const scalar Pi =
                 (-alpha_*c0*mu + beta_*mu*mu)/(0.5*(s.rho[i] + s.rho[j]));
-            ai -= s.m[j]*Pi*W.dWdr(r, hij)/r*rij;
+            ai -= s.m[j]*Pi*s.gradW[k]*rij;
         }
         a[i] += ai;
     }

@@ -27,7 +27,7 @@ Foam::viscosityModels::laminar::laminar(const dictionary& dict)
 void Foam::viscosityModels::laminar::addAcceleration
 (
     const sphFluidState& s,
-    const sphKernelTable& W,
+    const sphKernelTable&,
     const scalar,
     vectorField& a
 ) const
@@ -42,12 +42,12 @@ void Foam::viscosityModels::laminar::addAcceleration
             const label j = s.fluidNbr[k];
             const vector rij = s.x[i] - s.x[j];
             const scalar r2 = magSqr(rij);
-            const scalar r = sqrt(r2);
             const scalar hij = 0.5*(s.h[i] + s.h[j]);
-            // (rho_i + rho_j) nu/(rho_i rho_j) = nu (1/rho_i + 1/rho_j)
+            // (rho_i + rho_j) nu/(rho_i rho_j) = nu (1/rho_i + 1/rho_j);
+            // r_ij . grad W_ij = r^2 gradW
             const scalar coeff =
                 s.m[j]*nu_*(1/s.rho[i] + 1/s.rho[j])
-               *r*W.dWdr(r, hij)/(r2 + 0.01*hij*hij);
+               *r2*s.gradW[k]/(r2 + 0.01*hij*hij);
             ai += coeff*(s.U[i] - s.U[j]);
         }
         a[i] += ai;

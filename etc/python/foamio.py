@@ -1,0 +1,97 @@
+"""Readers for OpenFOAM ascii case data, shared by the tutorials and tests.
+
+time_dirs(case)               numeric time directories, sorted
+read_internal_field(path)     internalField of a vol field
+read_positions(path)          (n, 3) particle positions (old ascii format)
+read_cloud_field(path)        an ascii IOField of a cloud (scalars/vectors)
+"""
+import os
+import re
+
+import numpy as np
+
+FLOAT = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?'
+
+
+def time_dirs(case):
+    """(time, path) of the numeric time directories, in time order."""
+    out = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue            # 0.orig, constant, system, VTK, ...
+        if os.path.isdir(os.path.join(case, name)):
+            out.append((t, os.path.join(case, name)))
+    return sorted(out)
+
+
+def _list_body(text, start):
+    """The '( ... )' list that starts at or after index start, as text."""
+    i = text.index('(', start)
+    j = text.rindex(')')        # last ')' closes the list (footer is comments)
+    return text[i + 1:j]
+
+
+def read_internal_field(path, ncomp=1, ncells=None):
+    """internalField of an ascii volScalarField/volVectorField file.
+
+    Handles 'uniform v', 'nonuniform List<T> N ( ... )' and OpenFOAM's
+    compact all-equal form 'List<T> N{v}'.  ncells expands uniform fields.
+    """
+    with open(path) as f:
+        text = f.read()
+    k = text.index('internalField')
+    head = text[k:k + 200]
+    m = re.match(r'internalField\s+uniform\s+\(?\s*([^;]*?)\s*\)?\s*;', head)
+    if m:
+        v = np.array(m.group(1).split(), float)
+        return np.tile(v, (ncells or 1, 1)).squeeze()
+    m = re.match(r'internalField\s+nonuniform\s+List<\w+>\s+(\d+)\s*'
+                 r'(\{[^}]*\})?', head)
+    if not m:
+        raise ValueError(f'{path}: cannot parse internalField')
+    n = int(m.group(1))
+    if m.group(2):              # N{v}: all equal
+        v = np.array(m.group(2).strip('{}() ').split(), float)
+        return np.tile(v, (n, 1)).squeeze()
+    # The boundaryField follows the internal list, so cut at 'boundaryField'
+    b = text.index('boundaryField', k)
+    body = _list_body(text[:b], k + m.end())
+    vals = np.array(body.replace('(', ' ').replace(')', ' ').split(), float)
+    if vals.size < n * ncomp:
+        raise ValueError(f'{path}: expected {n} values, found {vals.size}')
+    return vals[:n * ncomp].reshape(n, ncomp).squeeze()
+
+
+def read_positions(path):
+    """(n, 3) particle positions from an old-format ascii positions file."""
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r'\}\s*(?://[^\n]*\s*)*(\d+)\s*\(', text)  # after FoamFile
+    if not m:
+        return np.zeros((0, 3))
+    n = int(m.group(1))
+    body = _list_body(text, m.end() - 1)
+    # each line '(x y z) celli': drop the brackets, read 4 numbers per line
+    vals = np.array(body.replace('(', ' ').replace(')', ' ').split(), float)
+    if vals.size != 4 * n:
+        raise ValueError(f'{path}: expected {n} particles, found {vals.size / 4}')
+    return vals.reshape(n, 4)[:, :3]
+
+
+def read_cloud_field(path):
+    """Values of an ascii cloud IOField: (n,) scalars or (n, 3) vectors."""
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r'\}\s*(?://[^\n]*\s*)*(\d+)\s*([({])', text)
+    if not m:
+        return np.zeros(0)
+    n = int(m.group(1))
+    if m.group(2) == '{':           # N{v}: all equal
+        v = np.array(text[m.end():text.index('}', m.end())].strip('() ').split(), float)
+        return np.tile(v, (n, 1)).squeeze(axis=1) if v.size == 1 else np.tile(v, (n, 1))
+    body = _list_body(text, m.end() - 1)
+    vector = body.lstrip().startswith('(')
+    vals = np.array(body.replace('(', ' ').replace(')', ' ').split(), float)
+    return vals.reshape(n, 3) if vector else vals

@@ -1,0 +1,140 @@
+#include "adami2012.H"
+#include "wallSampler.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace boundaryModels
+{
+    defineTypeNameAndDebug(adami2012, 0);
+    addToRunTimeSelectionTable(boundaryModel, adami2012, dictionary);
+}
+}
+
+
+Foam::boundaryModels::adami2012::adami2012
+(
+    const dictionary& dict,
+    const polyMesh& mesh
+)
+:
+    boundaryModel(dict, mesh),
+    mesh_(mesh),
+    spacing_(dict.getOrDefault<scalar>("spacing", 0))
+{
+    if (spacing_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "spacing must be positive (or absent), not " << spacing_
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::boundaryModels::adami2012::initialise
+(
+    sphFluidState& s,
+    const sphKernelTable& W,
+    const scalar fluidSpacing,
+    const scalar rho0
+)
+{
+    const scalar dx = spacing_ > 0 ? spacing_ : fluidSpacing;
+    const scalar h = max(s.h);
+    const scalar support = sphKernel::kappa*h;
+    s.xb = wallSampler::layers(mesh_, dx, support, s.emptyDir, s.midPlane);
+
+    grid_.reset(mesh_.bounds(), support, mesh_.solutionD());
+    s.xb = pointField(s.xb, grid_.sort(s.xb));
+    s.hb.setSize(s.xb.size(), h);
+
+    // Dummy particles carry the fluid's lattice mass, scaled to their spacing
+    s.mb.setSize(s.xb.size(), gAverage(s.m)*pow(dx/fluidSpacing, s.nDim));
+    s.pb.setSize(s.xb.size(), Zero);
+    s.rhob.setSize(s.xb.size(), rho0);
+
+    Info<< "    adami2012: " << s.xb.size() << " dummy particles in layers "
+        << support << " thick, spacing " << dx << endl;
+}
+
+
+void Foam::boundaryModels::adami2012::findNeighbours(sphFluidState& s) const
+{
+    // Wall neighbours need the whole support: the grid box is the mesh,
+    // so points behind the walls fall in its edge cells
+    grid_.neighbours(s.x, s.h, s.xb, s.hb, sphKernel::kappa, false, s.wallNbr);
+
+    // Transpose to boundary -> fluid for the pressure extrapolation
+    const label nb = s.xb.size();
+    bStart_.setSize(nb + 1);
+    bStart_ = 0;
+    for (label k = 0; k < s.wallNbr.nPairs(); ++k) ++bStart_[s.wallNbr[k] + 1];
+    for (label b = 0; b < nb; ++b) bStart_[b + 1] += bStart_[b];
+    bFluid_.setSize(s.wallNbr.nPairs());
+    labelList fill(SubList<label>(bStart_, nb));
+    for (label i = 0; i < s.size(); ++i)
+    {
+        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
+        {
+            bFluid_[fill[s.wallNbr[k]]++] = i;
+        }
+    }
+}
+
+
+void Foam::boundaryModels::adami2012::correct
+(
+    sphFluidState& s,
+    const sphKernelTable& W,
+    const equationOfState& eos,
+    const vector& g
+) const
+{
+    const label nb = s.xb.size();
+    #pragma omp parallel for schedule(static)
+    for (label b = 0; b < nb; ++b)
+    {
+        scalar sumW = 0, sumP = 0;
+        vector sumRhoR(Zero);
+        for (label k = bStart_[b]; k < bStart_[b + 1]; ++k)
+        {
+            const label f = bFluid_[k];
+            const vector r = s.xb[b] - s.x[f];
+            const scalar w = W.W(mag(r), 0.5*(s.h[f] + s.hb[b]));
+            sumW += w;
+            sumP += s.p[f]*w;
+            sumRhoR += s.rho[f]*w*r;
+        }
+        // Clamped like the fluid: a wall never pulls on the fluid
+        s.pb[b] = sumW > 0 ? max((sumP + (g & sumRhoR))/sumW, scalar(0)) : 0;
+        s.rhob[b] = eos.density(s.pb[b]);
+    }
+}
+
+
+void Foam::boundaryModels::adami2012::addAcceleration
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    vectorField& a
+) const
+{
+    const label n = s.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar pi = s.p[i]/sqr(s.rho[i]);
+        vector ai(Zero);
+        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
+        {
+            const label b = s.wallNbr[k];
+            const vector rib = s.x[i] - s.xb[b];
+            const scalar r = mag(rib);
+            if (r < VSMALL) continue;
+            ai -=
+                s.mb[b]*(pi + s.pb[b]/sqr(s.rhob[b]))
+               *W.dWdr(r, 0.5*(s.h[i] + s.hb[b]))/r*rib;
+        }
+        a[i] += ai;
+    }
+}

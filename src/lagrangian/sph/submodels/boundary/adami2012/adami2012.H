@@ -1,0 +1,80 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::boundaryModels::adami2012
+
+Description
+    Dummy-particle walls of Adami, Hu & Adams 2012 (A generalized wall
+    boundary condition for SPH): layers of particles on the fluid lattice
+    behind the wall patches, as thick as the kernel support, corners
+    filled. Each step their pressure is extrapolated from the fluid,
+        p_b = (sum_f p_f W_bf + g . sum_f rho_f (x_b - x_f) W_bf) / sum_f W_bf,
+    their density follows from the equation of state, and they enter the
+    density sum with the fluid's lattice mass and the pressure force in
+    the cloud's symmetric form. Exact hydrostatics at walls; free-slip.
+
+    Dictionary: spacing (default: the fluid spacing).
+
+SourceFiles
+    adami2012.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef boundaryModels_adami2012_H
+#define boundaryModels_adami2012_H
+
+#include "boundaryModel.H"
+#include "cellGrid.H"
+
+namespace Foam
+{
+namespace boundaryModels
+{
+
+class adami2012
+:
+    public boundaryModel
+{
+    const polyMesh& mesh_;
+    const scalar spacing_;
+    cellGrid grid_;
+
+    //- Fluid neighbours of each boundary particle (the transposed wallNbr)
+    mutable labelList bStart_;
+    mutable labelList bFluid_;
+
+public:
+
+    TypeName("adami2012");
+
+    adami2012(const dictionary& dict, const polyMesh& mesh);
+
+    virtual void initialise
+    (
+        sphFluidState& s,
+        const sphKernelTable& W,
+        const scalar spacing,
+        const scalar rho0
+    );
+
+    virtual void findNeighbours(sphFluidState& s) const;
+
+    virtual void correct
+    (
+        sphFluidState& s,
+        const sphKernelTable& W,
+        const equationOfState& eos,
+        const vector& g
+    ) const;
+
+    virtual void addAcceleration
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        vectorField& a
+    ) const;
+};
+
+} // End namespace boundaryModels
+} // End namespace Foam
+
+#endif

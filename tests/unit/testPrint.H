@@ -1,0 +1,28 @@
+/*---------------------------------------------------------------------------*\
+    std::ostream output of the few Foam types the tests print in messages
+    (gtest messages are std::ostreams, not Foam::Ostreams)
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphUnitTests_testPrint_H
+#define sphUnitTests_testPrint_H
+
+#include "vector.H"
+#include "FixedList.H"
+#include <ostream>
+
+namespace Foam
+{
+
+inline std::ostream& operator<<(std::ostream& os, const vector& v)
+{
+    return os << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
+}
+
+inline std::ostream& operator<<(std::ostream& os, const FixedList<label, 3>& c)
+{
+    return os << '(' << c[0] << ' ' << c[1] << ' ' << c[2] << ')';
+}
+
+} // End namespace Foam
+
+#endif

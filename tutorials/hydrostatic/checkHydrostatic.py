@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""Hydrostatic column: pressure against rho0 g (H - y), mass, kinetic energy.
+
+Usage: checkHydrostatic.py CASE [--max-p-error E] [--max-rms-error E]
+                               [--max-density-error E]
+
+H is the free surface of the initial column (top particle + dx/2); p(y) is
+compared over the particles below the top two layers (where the summation
+density is deficient by construction). Errors are relative to rho0 g H:
+the profile error is the largest deviation of the mean pressure in
+horizontal bins two spacings high (the p(y) curve), the RMS error is over
+single particles (it includes the particle noise of WCSPH).
+Exits 1 if a bound given on the command line is exceeded.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..')), 'etc', 'python'))
+from foamio import time_dirs, read_positions, read_cloud_field  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument('case')
+ap.add_argument('--max-p-error', type=float)
+ap.add_argument('--max-rms-error', type=float)
+ap.add_argument('--max-density-error', type=float)
+ap.add_argument('--rho0', type=float, default=1000)
+ap.add_argument('--g', type=float, default=9.81)
+args = ap.parse_args()
+
+times = time_dirs(args.case)
+cloud = lambda d, f: read_cloud_field(os.path.join(d, 'lagrangian', 'sph', f))
+x0 = read_positions(os.path.join(times[0][1], 'lagrangian', 'sph', 'positions'))
+m0 = cloud(times[0][1], 'mass')
+dx = np.sqrt(m0.mean() / args.rho0)
+H = x0[:, 1].max() + dx / 2
+
+t, last = times[-1]
+x = read_positions(os.path.join(last, 'lagrangian', 'sph', 'positions'))
+p, rho, m, U = (cloud(last, f) for f in ('p', 'rho', 'mass', 'U'))
+inner = x[:, 1] < H - 2 * dx
+exact = args.rho0 * args.g * (H - x[:, 1])
+scale = args.rho0 * args.g * H
+pErr = np.abs(p - exact)[inner] / scale
+rmsErr = np.sqrt(np.mean(pErr**2))
+rhoErr = np.abs(rho / args.rho0 - 1)[inner].max()
+edges = np.arange(0, H - 2 * dx + 1e-12, 2 * dx)
+bins = np.digitize(x[inner, 1], edges)
+dev = (p - exact)[inner] / scale
+profile = np.array([abs(dev[bins == b].mean()) for b in np.unique(bins)])
+ke = [0.5 * (cloud(d, 'mass') * (cloud(d, 'U')**2).sum(axis=1)).sum() for _, d in times[1:]]
+
+print(f'hydrostatic: t = {t:g} s, {len(x)} particles (initially {len(x0)}), H = {H:.4f} m')
+print(f'  p(y) profile error (bins of 2 dx)     = {profile.max():.4f}')
+print(f'  particle pressure error: RMS {rmsErr:.4f}, max {pErr.max():.4f}  (of rho0 g H)')
+print(f'  max |rho/rho0 - 1| (inner)           = {rhoErr:.5f}')
+print(f'  mass: initial {m0.sum():.12g}, final {m.sum():.12g}, equal: {m0.sum() == m.sum()}')
+print(f'  kinetic energy at write times: ' + ' '.join(f'{k:.3g}' for k in ke))
+
+try:
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(4, 5))
+    ax.plot(p / 1000, x[:, 1], '.', ms=3, label='SPH particles')
+    y = np.linspace(0, H, 50)
+    ax.plot(args.rho0 * args.g * (H - y) / 1000, y, 'k-', label=r'$\rho_0 g (H - y)$')
+    ax.set_xlabel('p [kPa]'); ax.set_ylabel('y [m]'); ax.legend()
+    ax.set_title(f'hydrostatic column, t = {t:g} s')
+    fig.tight_layout(); fig.savefig(os.path.join(args.case, 'hydrostatic.png'), dpi=120)
+except ImportError:
+    print('  (matplotlib missing: no chart)')
+
+fail = []
+if len(x) != len(x0): fail.append('particles lost')
+if m.sum() != m0.sum(): fail.append('mass changed')
+if args.max_p_error is not None and profile.max() > args.max_p_error:
+    fail.append(f'profile error {profile.max():.4f} > {args.max_p_error}')
+if args.max_rms_error is not None and rmsErr > args.max_rms_error:
+    fail.append(f'RMS pressure error {rmsErr:.4f} > {args.max_rms_error}')
+if args.max_density_error is not None and rhoErr > args.max_density_error:
+    fail.append(f'density error {rhoErr:.5f} > {args.max_density_error}')
+if fail:
+    print('FAILED: ' + '; '.join(fail))
+    sys.exit(1)
