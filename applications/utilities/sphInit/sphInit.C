@@ -228,8 +228,10 @@ int main(int argc, char *argv[])
             FixedList<label, 3> lo, hi;
             for (direction d = 0; d < 3; ++d)
             {
-                lo[d] = label(ceil((max(rb.min()[d], bb.min()[d]) - origin[d])/dx));
-                hi[d] = label(floor((min(rb.max()[d], bb.max()[d]) - origin[d])/dx));
+                // Not clipped to the mesh: a region reaching outside it is
+                // an error below, not silently cut
+                lo[d] = label(ceil((rb.min()[d] - origin[d])/dx));
+                hi[d] = label(floor((rb.max()[d] - origin[d])/dx));
                 if (d == emptyDir) lo[d] = hi[d] = 0;
             }
             const scalar zMid =

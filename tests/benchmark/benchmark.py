@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""Table, fits and chart of the dam-break benchmark run by tests/benchmark/run.
+
+Usage: benchmark.py BENCH_DIR N [N ...]
+Reads BENCH_DIR/sph-N/{log,time}.sphFoam.t{1,2} and
+BENCH_DIR/interFoam-N/time.interFoam.t1; writes BENCH_DIR/benchmark.csv
+and BENCH_DIR/benchmark.png. Missing or failed runs show as '-'.
+"""
+import csv
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+THREADS = (1, 2)
+
+
+def grab(path, pattern, conv=float):
+    """First group of pattern in the file, or None (run missing/failed)."""
+    try:
+        with open(path) as f:
+            m = re.search(pattern, f.read())
+    except OSError:
+        return None
+    return conv(m.group(1)) if m else None
+
+
+def elapsed(path):
+    """/usr/bin/time -v 'Elapsed (wall clock)' [h:]m:ss.ss in seconds."""
+    s = grab(path, r"Elapsed \(wall clock\).*: (\S+)", str)
+    return None if s is None else sum(
+        float(x)*60**i for i, x in enumerate(reversed(s.split(":"))))
+
+
+def rss_mb(path):
+    kb = grab(path, r"Maximum resident set size \(kbytes\): (\d+)")
+    return None if kb is None else kb/1024
+
+
+def sph_run(d, N, t):
+    log, tim = f"{d}/sph-{N}/log.sphFoam.t{t}", f"{d}/sph-{N}/time.sphFoam.t{t}"
+    if grab(tim, r"Exit status: (\d+)", int) != 0:
+        return None
+    r = dict(
+        fluid=grab(log, r"SPH cloud \S+: (\d+) fluid particles", int),
+        boundary=grab(log, r"fluid particles, (\d+) boundary particles", int),
+        steps=grab(log, r"(?m)^Steps = (\d+)", int),
+        wall=grab(log, r"(?m)^WallTime = (\S+) s"),
+        total=elapsed(tim), rss=rss_mb(tim))
+    if None in r.values():
+        return None
+    r["rate"] = r["fluid"]*r["steps"]/r["wall"]/1e6
+    r["bpp"] = r["rss"]*2**20/(r["fluid"] + r["boundary"])
+    return r
+
+
+def interfoam_wall(d, N):
+    tim = f"{d}/interFoam-{N}/time.interFoam.t1"
+    ok = grab(tim, r"Exit status: (\d+)", int) == 0
+    return elapsed(tim) if ok else None
+
+
+def fit(x, y):
+    """Least-squares slope of log y against log x (None if < 2 points)."""
+    return np.polyfit(np.log(x), np.log(y), 1)[0] if len(x) > 1 else None
+
+
+def main(d, Ns):
+    runs = {(N, t): sph_run(d, N, t) for N in Ns for t in THREADS}
+    ifoam = {N: interfoam_wall(d, N) for N in Ns}
+    try:
+        rev = subprocess.run(["git", "-C", os.path.dirname(__file__),
+                              "describe", "--always", "--dirty"],
+                             capture_output=True, text=True).stdout.strip()
+    except OSError:
+        rev = "?"
+    end = grab(f"{d}/sph-{Ns[0]}/system/caseParameters",
+               r"(?m)^endTime\s+(\S+);", str)
+
+    print(f"""
+Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
+  git {rev}, {os.cpu_count()} cores
+  (timings are only comparable on an otherwise idle machine)
+  wall_s         sphFoam's WallTime: its time loop, first step to the final
+                 write; excludes start-up (reading the case, building the
+                 cloud). total_s: the whole process, start-up included.
+  Mpart-steps/s  fluid particles x steps / wall_s / 1e6 (time-loop rate)
+  bytes/particle peak RSS / (fluid + boundary particles); includes the mesh
+                 and OpenFOAM's own memory, so overstates small cases
+  interFoam_wall_s  interFoam's whole process, 1 process, 12 N^2 cells (same N)
+""")
+    cols = ["N", "fluid", "boundary", "steps", "threads", "wall_s", "total_s",
+            "Mpart-steps/s", "peakRSS_MB", "bytes/particle", "interFoam_wall_s"]
+    # Column formats: width from the header, then precision
+    fmts = ["d", "d", "d", "d", "d", ".3f", ".3f", ".3f", ".1f", ".0f", ".3f"]
+    widths = [max(len(c), 6) + 2 for c in cols]
+    print("".join(f"{c:>{w}}" for c, w in zip(cols, widths)))
+    rows = []
+    for N in Ns:
+        for t in THREADS:
+            r = runs[(N, t)] or {}
+            row = [N, r.get("fluid"), r.get("boundary"), r.get("steps"), t,
+                   r.get("wall"), r.get("total"), r.get("rate"), r.get("rss"),
+                   r.get("bpp"), ifoam[N] if t == 1 else None]
+            rows.append(row)
+            print("".join(f"{'-' if v is None else format(v, f):>{w}}"
+                          for v, f, w in zip(row, fmts, widths)))
+
+    with open(f"{d}/benchmark.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        w.writerows([["" if v is None else v for v in row] for row in rows])
+
+    print("\nCost exponent p: wall_s/steps ~ fluid^p "
+          "(least squares over the sizes; 1 = linear)")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for t in THREADS:
+        ok = [runs[(N, t)] for N in Ns if runs[(N, t)]]
+        x = [r["fluid"] for r in ok]
+        p = fit(x, [r["wall"]/r["steps"] for r in ok])
+        print(f"  {t} thread(s): p = " + ("-" if p is None else f"{p:.3f}")
+              + f"  ({len(ok)} sizes)")
+        ax.plot(x, [r["rate"] for r in ok], "o-", label=f"{t} thread(s)")
+    for N in Ns:
+        a, b = runs[(N, 1)], runs[(N, 2)]
+        if a and b:
+            print(f"  N = {N}: 2-thread speed-up {a['wall']/b['wall']:.2f}x")
+    # Marginal memory: slope of peak RSS against particles, free of the
+    # fixed libraries/mesh share that inflates bytes/particle
+    ok = [runs[(N, 1)] for N in Ns if runs[(N, 1)]]
+    if len(ok) > 1:
+        n = [r["fluid"] + r["boundary"] for r in ok]
+        s = np.polyfit(n, [r["rss"]*2**20 for r in ok], 1)[0]
+        print(f"  marginal memory (1 thread, slope of peak RSS): "
+              f"{s:.0f} bytes/particle")
+
+    ax.set_xscale("log")
+    ax.set_xlabel("fluid particles")
+    ax.set_ylabel("million particle-steps / s (time loop)")
+    ax.set_title(f"sphFoam dam break, endTime {end} s")
+    ax.set_ylim(bottom=0)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(f"{d}/benchmark.png", dpi=120)
+    print(f"\nWrote {d}/benchmark.csv and {d}/benchmark.png")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], [int(n) for n in sys.argv[2:]])
