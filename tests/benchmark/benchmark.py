@@ -16,6 +16,7 @@ import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import matplotlib.ticker
 
 THREADS = (1, 2)
 
@@ -140,6 +141,10 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
               f"{s:.0f} bytes/particle")
 
     ax.set_xscale("log")
+    # Tick the sizes themselves: the range is too narrow for decade ticks
+    sizes = sorted({r["fluid"] for r in runs.values() if r})
+    ax.set_xticks(sizes, [str(n) for n in sizes])
+    ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
     ax.set_xlabel("fluid particles")
     ax.set_ylabel("million particle-steps / s (time loop)")
     ax.set_title(f"sphFoam dam break, endTime {end} s")

@@ -5,6 +5,7 @@
 #include "triPointRef.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
+#include "HashTable.H"
 
 Foam::labelList Foam::wallSampler::wallPatches(const polyMesh& mesh)
 {
@@ -147,38 +148,56 @@ Foam::pointField Foam::wallSampler::layers
         }
     }
 
+    // Lattice points near each triangle, with their distance to the
+    // nearest one: only points within thickness of a wall are visited
     const boundBox& bb = mesh.bounds();
     const point origin = bb.min() + 0.5*dx*vector::one;
-    FixedList<label, 3> lo, hi;
-    for (direction d = 0; d < 3; ++d)
-    {
-        lo[d] = label(floor((bb.min()[d] - thickness - origin[d])/dx));
-        hi[d] = label(ceil((bb.max()[d] + thickness - origin[d])/dx));
-        if (d == emptyDir) lo[d] = hi[d] = 0;
-    }
-
-    DynamicField<point> out;
-    FixedList<label, 3> ijk;
-    for (ijk[2] = lo[2]; ijk[2] <= hi[2]; ++ijk[2])
-    for (ijk[1] = lo[1]; ijk[1] <= hi[1]; ++ijk[1])
-    for (ijk[0] = lo[0]; ijk[0] <= hi[0]; ++ijk[0])
+    typedef FixedList<label, 3> ijkType;
+    HashTable<scalar, ijkType, ijkType::Hash<>> nearest;
+    auto pointAt = [&](const ijkType& ijk)
     {
         point p;
         for (direction d = 0; d < 3; ++d)
         {
             p[d] = d == emptyDir ? midPlane : origin[d] + ijk[d]*dx;
         }
-        if (mesh.cellTree().findInside(p) >= 0) continue;
-
-        // Brute force over the wall triangles: done once, at start-up
-        scalar d2 = GREAT;
-        for (const FixedList<point, 3>& t : tris)
+        return p;
+    };
+    for (const FixedList<point, 3>& t : tris)
+    {
+        ijkType lo, hi;
+        for (direction d = 0; d < 3; ++d)
         {
-            const point q =
-                triPointRef(t[0], t[1], t[2]).nearestPoint(p).rawPoint();
-            d2 = min(d2, magSqr(p - q));
+            const scalar a = min(t[0][d], min(t[1][d], t[2][d])) - thickness;
+            const scalar b = max(t[0][d], max(t[1][d], t[2][d])) + thickness;
+            lo[d] = label(floor((a - origin[d])/dx));
+            hi[d] = label(ceil((b - origin[d])/dx));
+            if (d == emptyDir) lo[d] = hi[d] = 0;
         }
-        if (d2 < sqr(thickness)) out.append(p);
+        const triPointRef tri(t[0], t[1], t[2]);
+        ijkType ijk;
+        for (ijk[2] = lo[2]; ijk[2] <= hi[2]; ++ijk[2])
+        for (ijk[1] = lo[1]; ijk[1] <= hi[1]; ++ijk[1])
+        for (ijk[0] = lo[0]; ijk[0] <= hi[0]; ++ijk[0])
+        {
+            const point p = pointAt(ijk);
+            const scalar d2 = magSqr(p - tri.nearestPoint(p).rawPoint());
+            auto iter = nearest.find(ijk);
+            if (!iter.found()) nearest.insert(ijk, d2);
+            else if (d2 < iter()) iter() = d2;
+        }
+    }
+
+    // Keep those behind the walls (outside the mesh), in lattice order
+    List<ijkType> keys(nearest.sortedToc());
+    DynamicField<point> out;
+    for (const ijkType& ijk : keys)
+    {
+        const point p = pointAt(ijk);
+        if (nearest[ijk] < sqr(thickness) && mesh.cellTree().findInside(p) < 0)
+        {
+            out.append(p);
+        }
     }
     return pointField(std::move(out));
 }
