@@ -54,12 +54,12 @@ def interfoam_fronts(case):
 
 
 def estimate_dx(p, sample=2000):
-    """Median nearest-neighbour distance (x, y) of the particles."""
+    """Median nearest-neighbour distance of the particles."""
     rng = np.random.default_rng(0)
     idx = rng.choice(len(p), min(sample, len(p)), replace=False)
     d = np.empty(len(idx))
     for i, j in enumerate(idx):
-        r2 = ((p[:, :2] - p[j, :2])**2).sum(axis=1)
+        r2 = ((p - p[j])**2).sum(axis=1)     # 3D too: a 2D run has one z
         r2[j] = np.inf
         d[i] = np.sqrt(r2.min())
     return float(np.median(d))

@@ -18,17 +18,8 @@ Foam::boundaryModels::adami2012::adami2012
     const polyMesh& mesh
 )
 :
-    boundaryModel(dict, mesh),
-    mesh_(mesh),
-    spacing_(dict.getOrDefault<scalar>("spacing", 0))
-{
-    if (spacing_ < 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "spacing must be positive (or absent), not " << spacing_
-            << exit(FatalIOError);
-    }
-}
+    boundaryParticleModel(dict, mesh)
+{}
 
 
 void Foam::boundaryModels::adami2012::initialise
@@ -39,14 +30,10 @@ void Foam::boundaryModels::adami2012::initialise
     const scalar rho0
 )
 {
-    const scalar dx = spacing_ > 0 ? spacing_ : fluidSpacing;
+    const scalar dx = spacing(fluidSpacing);
     const scalar h = max(s.h);
     const scalar support = sphKernel::kappa*h;
-    s.xb = wallSampler::layers(mesh_, dx, support, s.emptyDir, s.midPlane);
-
-    grid_.reset(mesh_.bounds(), support, mesh_.solutionD());
-    s.xb = pointField(s.xb, grid_.sort(s.xb));
-    s.hb.setSize(s.xb.size(), h);
+    setParticles(s, wallSampler::layers(mesh_, dx, support, s.emptyDir, s.midPlane));
 
     // Dummy particles carry the fluid's lattice mass, scaled to their spacing
     s.mb.setSize(s.xb.size(), gAverage(s.m)*pow(dx/fluidSpacing, s.nDim));
@@ -60,9 +47,7 @@ void Foam::boundaryModels::adami2012::initialise
 
 void Foam::boundaryModels::adami2012::findNeighbours(sphFluidState& s) const
 {
-    // Wall neighbours need the whole support: the grid box is the mesh,
-    // so points behind the walls fall in its edge cells
-    grid_.neighbours(s.x, s.h, s.xb, s.hb, sphKernel::kappa, false, s.wallNbr);
+    boundaryParticleModel::findNeighbours(s);
 
     // Transpose to boundary -> fluid for the pressure extrapolation
     const label nb = s.xb.size();
@@ -125,16 +110,19 @@ void Foam::boundaryModels::adami2012::addAcceleration
     {
         const scalar pi = s.p[i]/sqr(s.rho[i]);
         vector ai(Zero);
-        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
-        {
-            const label b = s.wallNbr[k];
-            const vector rib = s.x[i] - s.xb[b];
-            const scalar r = mag(rib);
-            if (r < VSMALL) continue;
-            ai -=
-                s.mb[b]*(pi + s.pb[b]/sqr(s.rhob[b]))
-               *W.dWdr(r, 0.5*(s.h[i] + s.hb[b]))/r*rib;
-        }
+        forWallPairs
+        (
+            s, i,
+            [&](label b, const vector& rib, scalar r, scalar h)
+            {
+                if (r > VSMALL)
+                {
+                    ai -=
+                        s.mb[b]*(pi + s.pb[b]/sqr(s.rhob[b]))
+                       *W.dWdr(r, h)/r*rib;
+                }
+            }
+        );
         a[i] += ai;
     }
 }

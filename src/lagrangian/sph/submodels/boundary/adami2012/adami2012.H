@@ -22,8 +22,7 @@ SourceFiles
 #ifndef boundaryModels_adami2012_H
 #define boundaryModels_adami2012_H
 
-#include "boundaryModel.H"
-#include "cellGrid.H"
+#include "boundaryParticleModel.H"
 
 namespace Foam
 {
@@ -32,11 +31,8 @@ namespace boundaryModels
 
 class adami2012
 :
-    public boundaryModel
+    public boundaryParticleModel
 {
-    const polyMesh& mesh_;
-    const scalar spacing_;
-    cellGrid grid_;
 
     //- Fluid neighbours of each boundary particle (the transposed wallNbr)
     mutable labelList bStart_;

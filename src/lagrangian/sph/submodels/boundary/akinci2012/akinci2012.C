@@ -18,18 +18,9 @@ Foam::boundaryModels::akinci2012::akinci2012
     const polyMesh& mesh
 )
 :
-    boundaryModel(dict, mesh),
-    mesh_(mesh),
-    spacing_(dict.getOrDefault<scalar>("spacing", 0)),
+    boundaryParticleModel(dict, mesh),
     psiFactor_(dict.getOrDefault<scalar>("psiFactor", 0))
-{
-    if (spacing_ < 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "spacing must be positive (or absent), not " << spacing_
-            << exit(FatalIOError);
-    }
-}
+{}
 
 
 void Foam::boundaryModels::akinci2012::initialise
@@ -40,16 +31,9 @@ void Foam::boundaryModels::akinci2012::initialise
     const scalar rho0
 )
 {
-    const scalar dx = spacing_ > 0 ? spacing_ : fluidSpacing;
-    s.xb = wallSampler::sample(mesh_, dx, s.emptyDir, s.midPlane);
-
-    // Boundary particles use the fluid's largest smoothing length
-    const scalar h = max(s.h);
-    s.hb.setSize(s.xb.size(), h);
-
-    grid_.reset(mesh_.bounds(), sphKernel::kappa*h, mesh_.solutionD());
-    const labelList order(grid_.sort(s.xb));
-    s.xb = pointField(s.xb, order);
+    const scalar dx = spacing(fluidSpacing);
+    setParticles(s, wallSampler::sample(mesh_, dx, s.emptyDir, s.midPlane));
+    const scalar h = s.hb.size() ? s.hb[0] : max(s.h);
 
     neighbourList self;
     grid_.neighbours(s.xb, s.hb, s.xb, s.hb, sphKernel::kappa, false, self);
@@ -105,12 +89,6 @@ Foam::scalar Foam::boundaryModels::akinci2012::restCalibration
 }
 
 
-void Foam::boundaryModels::akinci2012::findNeighbours(sphFluidState& s) const
-{
-    grid_.neighbours(s.x, s.h, s.xb, s.hb, sphKernel::kappa, false, s.wallNbr);
-}
-
-
 void Foam::boundaryModels::akinci2012::addAcceleration
 (
     const sphFluidState& s,
@@ -125,14 +103,14 @@ void Foam::boundaryModels::akinci2012::addAcceleration
         const scalar pi = s.p[i]/sqr(s.rho[i]);
         if (pi == 0) continue;
         vector ai(Zero);
-        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
-        {
-            const label b = s.wallNbr[k];
-            const vector rib = s.x[i] - s.xb[b];
-            const scalar r = mag(rib);
-            if (r < VSMALL) continue;
-            ai -= s.mb[b]*pi*W.dWdr(r, 0.5*(s.h[i] + s.hb[b]))/r*rib;
-        }
+        forWallPairs
+        (
+            s, i,
+            [&](label b, const vector& rib, scalar r, scalar h)
+            {
+                if (r > VSMALL) ai -= s.mb[b]*pi*W.dWdr(r, h)/r*rib;
+            }
+        );
         a[i] += ai;
     }
 }

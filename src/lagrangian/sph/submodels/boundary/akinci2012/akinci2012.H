@@ -27,8 +27,7 @@ SourceFiles
 #ifndef boundaryModels_akinci2012_H
 #define boundaryModels_akinci2012_H
 
-#include "boundaryModel.H"
-#include "cellGrid.H"
+#include "boundaryParticleModel.H"
 
 namespace Foam
 {
@@ -37,12 +36,9 @@ namespace boundaryModels
 
 class akinci2012
 :
-    public boundaryModel
+    public boundaryParticleModel
 {
-    const polyMesh& mesh_;
-    const scalar spacing_;
     const scalar psiFactor_;
-    cellGrid grid_;
 
 public:
 
@@ -68,8 +64,6 @@ public:
         const scalar spacing,
         const scalar rho0
     );
-
-    virtual void findNeighbours(sphFluidState& s) const;
 
     virtual void addAcceleration
     (

@@ -30,11 +30,14 @@ void Foam::boundaryModel::addDensity
     for (label i = 0; i < n; ++i)
     {
         scalar sum = 0;
-        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
-        {
-            const label b = s.wallNbr[k];
-            sum += s.mb[b]*W.W(mag(s.x[i] - s.xb[b]), 0.5*(s.h[i] + s.hb[b]));
-        }
+        forWallPairs
+        (
+            s, i,
+            [&](label b, const vector&, scalar r, scalar h)
+            {
+                sum += s.mb[b]*W.W(r, h);
+            }
+        );
         rho[i] += sum;
     }
 }
@@ -52,15 +55,14 @@ void Foam::boundaryModel::addDensityRate
     for (label i = 0; i < n; ++i)
     {
         scalar sum = 0;
-        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
-        {
-            const label b = s.wallNbr[k];
-            const vector rib = s.x[i] - s.xb[b];
-            const scalar r = mag(rib);
-            if (r < VSMALL) continue;
-            sum +=
-                s.mb[b]*W.dWdr(r, 0.5*(s.h[i] + s.hb[b]))/r*(s.U[i] & rib);
-        }
+        forWallPairs
+        (
+            s, i,
+            [&](label b, const vector& rib, scalar r, scalar h)
+            {
+                if (r > VSMALL) sum += s.mb[b]*W.dWdr(r, h)/r*(s.U[i] & rib);
+            }
+        );
         drhodt[i] += sum;
     }
 }

@@ -79,6 +79,23 @@ public:
     //- Fill s.wallNbr for the current fluid positions
     virtual void findNeighbours(sphFluidState& s) const = 0;
 
+    //- Visit the wall pairs of fluid particle i: visit(b, r_ib, |r_ib|, h_ib)
+    template<class Visit>
+    static void forWallPairs
+    (
+        const sphFluidState& s,
+        const label i,
+        const Visit& visit
+    )
+    {
+        for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
+        {
+            const label b = s.wallNbr[k];
+            const vector rib = s.x[i] - s.xb[b];
+            visit(b, rib, mag(rib), 0.5*(s.h[i] + s.hb[b]));
+        }
+    }
+
     //- Add sum_b m_b W_ib to the fluid densities (every model with
     //  boundary particles: their mass is s.mb)
     void addDensity
