@@ -76,13 +76,19 @@ public:
         p.setSize(n, Zero); h.setSize(n); m.setSize(n); id.setSize(n);
     }
 
-    //- Reorder the fluid arrays: new[k] = old[order[k]]
+    //- Reorder the fluid arrays: new[k] = old[order[k]] (in parallel:
+    //  done every step)
     void permute(const labelList& order)
     {
-        x = pointField(x, order); U = vectorField(U, order);
-        a = vectorField(a, order); rho = scalarField(rho, order);
-        p = scalarField(p, order); h = scalarField(h, order);
-        m = scalarField(m, order); id = labelList(UIndirectList<label>(id, order));
+        auto reorder = [&order](auto& f)
+        {
+            typename std::decay<decltype(f)>::type old(f);
+            const label n = order.size();
+            #pragma omp parallel for schedule(static)
+            for (label k = 0; k < n; ++k) f[k] = old[order[k]];
+        };
+        reorder(x); reorder(U); reorder(a); reorder(rho);
+        reorder(p); reorder(h); reorder(m); reorder(id);
     }
 
     //- Total fluid mass

@@ -42,10 +42,14 @@ Foam::labelList Foam::cellGrid::sort(const pointField& x)
 {
     const label n = x.size();
     labelList cell(n);
-    cellStart_ = Zero;
+    #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         cell[i] = cellIndex(cellCoord(x[i]));
+    }
+    cellStart_ = Zero;
+    for (label i = 0; i < n; ++i)
+    {
         ++cellStart_[cell[i] + 1];
     }
     for (label c = 0; c < nCells(); ++c)
@@ -84,8 +88,11 @@ void Foam::cellGrid::neighbours
     nThreads = omp_get_max_threads();
     #endif
 
-    // Each thread fills its own contiguous block, merged afterwards
-    List<DynamicList<label>> local(nThreads);
+    // Each thread fills its own contiguous block of particles into its own
+    // buffer (kept between calls: no allocation per step), then copies it
+    // to its place in the merged list
+    buffers_.setSize(nThreads);
+    labelList shift(nThreads + 1, Zero);
 
     #pragma omp parallel num_threads(nThreads)
     {
@@ -94,8 +101,8 @@ void Foam::cellGrid::neighbours
         t = omp_get_thread_num();
         #endif
         const label i0 = (n*t)/nThreads, i1 = (n*(t + 1))/nThreads;
-        DynamicList<label>& buf = local[t];
-        buf.reserve(32*(i1 - i0));
+        DynamicList<label>& buf = buffers_[t];
+        buf.clear();
 
         for (label i = i0; i < i1; ++i)
         {
@@ -115,18 +122,16 @@ void Foam::cellGrid::neighbours
             );
             nbr.offsets_[i + 1] = buf.size();
         }
-    }
+        shift[t + 1] = buf.size();
 
-    // Offsets were local per thread: shift and concatenate
-    label total = 0;
-    for (label t = 0; t < nThreads; ++t) total += local[t].size();
-    nbr.index_.setSize(total);
-    label shift = 0;
-    for (label t = 0; t < nThreads; ++t)
-    {
-        const label i0 = (n*t)/nThreads, i1 = (n*(t + 1))/nThreads;
-        for (label i = i0; i < i1; ++i) nbr.offsets_[i + 1] += shift;
-        std::copy(local[t].begin(), local[t].end(), nbr.index_.begin() + shift);
-        shift += local[t].size();
+        #pragma omp barrier
+        #pragma omp single
+        {
+            for (label k = 0; k < nThreads; ++k) shift[k + 1] += shift[k];
+            nbr.index_.setSize(shift[nThreads]);
+        }
+
+        for (label i = i0; i < i1; ++i) nbr.offsets_[i + 1] += shift[t];
+        std::copy(buf.begin(), buf.end(), nbr.index_.begin() + shift[t]);
     }
 }

@@ -39,6 +39,9 @@ class cellGrid
     FixedList<label, 3> n_;
     labelList cellStart_;
 
+    //- Per-thread neighbour buffers, reused from call to call
+    mutable List<DynamicList<label>> buffers_;
+
     FixedList<label, 3> cellCoord(const point& p) const;
 
     label cellIndex(const FixedList<label, 3>& c) const

@@ -325,7 +325,9 @@ Foam::scalar Foam::sphCloud::maxDeltaT() const
 
 void Foam::sphCloud::kick(const scalar dt)
 {
-    state_.U += dt*state_.a;
+    const label n = state_.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i) state_.U[i] += dt*state_.a[i];
 }
 
 
@@ -349,7 +351,8 @@ void Foam::sphCloud::integrateDensity(const scalar dt)
     {
         boundary_->addDensityRate(state_, *W_, drhodt);
     }
-    state_.rho += dt*drhodt;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i) state_.rho[i] += dt*drhodt[i];
 }
 
 
