@@ -14,7 +14,6 @@ Writes CASE_DIR/front.csv (t,x_front).
 """
 import argparse
 import os
-import re
 import sys
 
 import numpy as np
