@@ -2,6 +2,7 @@
 #include "volFields.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
+#include "tetIndices.H"
 
 Foam::label Foam::sphCloud::findCell(const point& p) const
 {
@@ -27,16 +28,46 @@ void Foam::sphCloud::storeParticles()
 {
     clear();
     const sphFluidState& s = state_;
+    const label n = s.size();
+
+    // Cell, tet and barycentric coordinates of every particle, found in
+    // parallel; the lazily built searches and addressing come first
+    if (n) findCell(s.x[0]);
+    (void)mesh_.cellTree();
+    (void)mesh_.tetBasePtIs();
+    (void)mesh_.cells();
+    labelList celli(n), tetFacei(n, -1), tetPti(n, -1);
+    List<barycentric> coords(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        celli[i] = findCell(s.x[i]);
+        if (celli[i] >= 0)
+        {
+            mesh_.findTetFacePt(celli[i], s.x[i], tetFacei[i], tetPti[i]);
+            if (tetFacei[i] >= 0)
+            {
+                coords[i] =
+                    tetIndices(celli[i], tetFacei[i], tetPti[i])
+                   .tet(mesh_).pointToBarycentric(s.x[i]);
+            }
+        }
+    }
+
     DynamicList<label> lost;
     forAll(s.x, i)
     {
-        const label celli = findCell(s.x[i]);
-        if (celli < 0)
+        if (celli[i] < 0)
         {
             lost.append(i);
             continue;
         }
-        sphParticle* p = new sphParticle(mesh_, s.x[i], celli);
+        // A point in no tet of its cell (a warped cell): let OpenFOAM
+        // track it there from the cell centre
+        sphParticle* p =
+            tetFacei[i] >= 0
+          ? new sphParticle(mesh_, coords[i], celli[i], tetFacei[i], tetPti[i])
+          : new sphParticle(mesh_, s.x[i], celli[i]);
         p->U() = s.U[i];
         p->a() = s.a[i];
         p->rho() = s.rho[i];

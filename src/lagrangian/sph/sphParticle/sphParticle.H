@@ -45,6 +45,20 @@ public:
     //- Size in bytes of the fields (binary transfer)
     static const std::size_t sizeofFields;
 
+    //- Construct from the mesh topology found for it (no tracking)
+    sphParticle
+    (
+        const polyMesh& mesh,
+        const barycentric& coordinates,
+        const label celli,
+        const label tetFacei,
+        const label tetPti
+    )
+    :
+        particle(mesh, coordinates, celli, tetFacei, tetPti),
+        U_(Zero), a_(Zero), rho_(0), p_(0), h_(0), mass_(0)
+    {}
+
     //- Construct at a position (the cell is searched for)
     sphParticle
     (
