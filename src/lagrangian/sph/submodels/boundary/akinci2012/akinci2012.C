@@ -96,21 +96,12 @@ void Foam::boundaryModels::akinci2012::addAcceleration
     vectorField& a
 ) const
 {
-    const label n = s.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar pi = s.p[i]/sqr(s.rho[i]);
-        if (pi == 0) continue;
-        vector ai(Zero);
-        forWallPairs
-        (
-            s, i,
-            [&](label b, const vector& rib, scalar r, scalar h)
-            {
-                if (r > VSMALL) ai -= s.mb[b]*pi*W.dWdr(r, h)/r*rib;
-            }
-        );
-        a[i] += ai;
-    }
+    addWallSums
+    (
+        s, a,
+        [&](label i, label b, const vector& rib, scalar r, scalar h)
+        {
+            return -s.mb[b]*s.p[i]/sqr(s.rho[i])*W.dWdr(r, h)/r*rib;
+        }
+    );
 }

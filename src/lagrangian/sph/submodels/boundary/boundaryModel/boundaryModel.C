@@ -25,21 +25,15 @@ void Foam::boundaryModel::addDensity
     scalarField& rho
 ) const
 {
-    const label n = s.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        scalar sum = 0;
-        forWallPairs
-        (
-            s, i,
-            [&](label b, const vector&, scalar r, scalar h)
-            {
-                sum += s.mb[b]*W.W(r, h);
-            }
-        );
-        rho[i] += sum;
-    }
+    // The self pair (r = 0) never occurs: fluid and boundary are apart
+    addWallSums
+    (
+        s, rho,
+        [&](label, label b, const vector&, scalar r, scalar h)
+        {
+            return s.mb[b]*W.W(r, h);
+        }
+    );
 }
 
 
@@ -50,19 +44,12 @@ void Foam::boundaryModel::addDensityRate
     scalarField& drhodt
 ) const
 {
-    const label n = s.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        scalar sum = 0;
-        forWallPairs
-        (
-            s, i,
-            [&](label b, const vector& rib, scalar r, scalar h)
-            {
-                if (r > VSMALL) sum += s.mb[b]*W.dWdr(r, h)/r*(s.U[i] & rib);
-            }
-        );
-        drhodt[i] += sum;
-    }
+    addWallSums
+    (
+        s, drhodt,
+        [&](label i, label b, const vector& rib, scalar r, scalar h)
+        {
+            return s.mb[b]*W.dWdr(r, h)/r*(s.U[i] & rib);
+        }
+    );
 }

@@ -96,6 +96,33 @@ public:
         }
     }
 
+    //- out[i] += sum over the wall pairs of i of pair(i, b, r_ib, |r_ib|, h_ib),
+    //  in parallel over the fluid particles: every wall sum is one of these
+    template<class Type, class Pair>
+    static void addWallSums
+    (
+        const sphFluidState& s,
+        UList<Type>& out,
+        const Pair& pair
+    )
+    {
+        const label n = s.size();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            Type sum(Zero);
+            forWallPairs
+            (
+                s, i,
+                [&](label b, const vector& rib, scalar r, scalar h)
+                {
+                    if (r > VSMALL) sum += pair(i, b, rib, r, h);
+                }
+            );
+            out[i] += sum;
+        }
+    }
+
     //- Add sum_b m_b W_ib to the fluid densities (every model with
     //  boundary particles: their mass is s.mb)
     void addDensity
