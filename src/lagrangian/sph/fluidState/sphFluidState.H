@@ -16,6 +16,7 @@ Description
 #include "pointField.H"
 #include "scalarField.H"
 #include "labelList.H"
+#include "DynamicList.H"
 #include "neighbourList.H"
 
 namespace Foam
@@ -52,7 +53,7 @@ public:
         //- Per fluid pair k: (dW/dr)/r at h_ij, so grad W_ij = gradW[k] r_ij.
         //  Filled with the density sum, so the force loops of every model
         //  need no square root or kernel lookup
-        scalarField gradW;
+        DynamicList<scalar> gradW;
 
     // Boundary particles (static)
 

@@ -80,8 +80,6 @@ void Foam::cellGrid::neighbours
 ) const
 {
     const label n = xq.size();
-    nbr.offsets_.setSize(n + 1);
-    nbr.offsets_[0] = 0;
 
     label nThreads = 1;
     #ifdef _OPENMP
@@ -94,13 +92,39 @@ void Foam::cellGrid::neighbours
     buffers_.setSize(nThreads);
     labelList shift(nThreads + 1, Zero);
 
+    // Thread blocks of equal work, not equal particle count: split where
+    // the previous call's pair count (particles barely move between calls)
+    // reaches t/nThreads of its total
+    labelList split(nThreads + 1);
+    const bool balance =
+        nbr.offsets_.size() == n + 1 && n > 0 && nbr.offsets_[n] > 0;
+    for (label t = 0; t <= nThreads; ++t)
+    {
+        split[t] =
+            balance
+          ? label
+            (
+                std::lower_bound
+                (
+                    nbr.offsets_.cbegin(), nbr.offsets_.cend(),
+                    (nbr.offsets_[n]*scalar(t))/nThreads
+                ) - nbr.offsets_.cbegin()
+            )
+          : (n*t)/nThreads;
+    }
+    split[0] = 0;
+    split[nThreads] = n;
+
+    nbr.offsets_.setSize(n + 1);
+    nbr.offsets_[0] = 0;
+
     #pragma omp parallel num_threads(nThreads)
     {
         label t = 0;
         #ifdef _OPENMP
         t = omp_get_thread_num();
         #endif
-        const label i0 = (n*t)/nThreads, i1 = (n*(t + 1))/nThreads;
+        const label i0 = min(split[t], n), i1 = min(split[t + 1], n);
         DynamicList<label>& buf = buffers_[t];
         buf.clear();
 

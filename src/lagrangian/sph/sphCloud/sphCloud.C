@@ -218,8 +218,8 @@ void Foam::sphCloud::computeDensity()
     const sphKernelTable& W = *W_;
     const label n = s.size();
     state_.gradW.setSize(s.fluidNbr.nPairs());
-    scalarField& gradW = state_.gradW;
-    #pragma omp parallel for schedule(static)
+    DynamicList<scalar>& gradW = state_.gradW;
+    #pragma omp parallel for schedule(dynamic, 256)
     for (label i = 0; i < n; ++i)
     {
         scalar rho = s.m[i]*W.W(0, s.h[i]);
@@ -240,21 +240,81 @@ void Foam::sphCloud::computeDensity()
 }
 
 
-template<class Coeff>
-void Foam::sphCloud::addPressureAcceleration(const Coeff& coeff)
+template
+<
+    Foam::sphCloud::pressureGradientForm P,
+    bool Artificial,
+    bool Laminar
+>
+void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
 {
     const sphFluidState& s = state_;
     const label n = s.size();
-    #pragma omp parallel for schedule(static)
+    const scalar c0 = eos_->c0();
+
+    // Per-particle factors once rather than a division per pair
+    const scalarField invRho(1/s.rho);
+    const scalarField pOverRho2(s.p*sqr(invRho));
+
+    // Dynamic: pair counts vary (free surface, walls), blocks of 256 keep
+    // the two threads even at negligible scheduling cost
+    #pragma omp parallel for schedule(dynamic, 256)
     for (label i = 0; i < n; ++i)
     {
+        const point xi = s.x[i];
+        const vector Ui = s.U[i];
         vector ai(Zero);
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
             const label j = s.fluidNbr[k];
-            ai -= coeff(i, j)*s.gradW[k]*(s.x[i] - s.x[j]);
+            const vector rij = xi - s.x[j];
+            const scalar g = s.gradW[k];
+
+            // Factor of -m_j grad W_ij: pressure (monaghan conserves
+            // momentum; mueller2003 is the seed's eq. 2.14 over rho_i)
+            scalar f =
+                P == pressureGradientForm::monaghan
+              ? pOverRho2[i] + pOverRho2[j]
+              : 0.5*(s.p[i] + s.p[j])*invRho[i]*invRho[j];
+
+            if (Artificial || Laminar)
+            {
+                const scalar r2 = magSqr(rij);
+                const scalar hij = 0.5*(s.h[i] + s.h[j]);
+                const vector vij = Ui - s.U[j];
+                if (Artificial)
+                {
+                    f += v.Pi(c0, vij & rij, r2, hij, 0.5*(s.rho[i] + s.rho[j]));
+                }
+                if (Laminar)
+                {
+                    ai +=
+                        s.m[j]
+                       *v.laminarFactor(r2, hij, g, invRho[i] + invRho[j])
+                       *vij;
+                }
+            }
+            ai -= s.m[j]*f*g*rij;
         }
         state_.a[i] += ai;
+    }
+}
+
+
+template<Foam::sphCloud::pressureGradientForm P>
+void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
+{
+    if (v.artificial())
+    {
+        v.laminar()
+      ? addPairAccelerations<P, true, true>(v)
+      : addPairAccelerations<P, true, false>(v);
+    }
+    else
+    {
+        v.laminar()
+      ? addPairAccelerations<P, false, true>(v)
+      : addPairAccelerations<P, false, false>(v);
     }
 }
 
@@ -276,37 +336,20 @@ void Foam::sphCloud::computeAccelerations()
     }
 
     state_.a = g_;
-    const sphFluidState& s = state_;
+    viscousCoeffs v;
+    for (const viscosityModel& model : viscosity_) model.addCoeffs(v);
     switch (pressureGradient_)
     {
         case pressureGradientForm::monaghan:
-            // Momentum-conserving: m_j (p_i/rho_i^2 + p_j/rho_j^2)
-            addPressureAcceleration
-            (
-                [&s](label i, label j)
-                {
-                    return s.m[j]*(s.p[i]/sqr(s.rho[i]) + s.p[j]/sqr(s.rho[j]));
-                }
-            );
+            addPairAccelerations<pressureGradientForm::monaghan>(v);
             break;
         case pressureGradientForm::mueller2003:
-            // Seed eq. 2.14 divided by rho_i: m_j (p_i + p_j)/(2 rho_i rho_j)
-            addPressureAcceleration
-            (
-                [&s](label i, label j)
-                {
-                    return s.m[j]*(s.p[i] + s.p[j])/(2*s.rho[i]*s.rho[j]);
-                }
-            );
+            addPairAccelerations<pressureGradientForm::mueller2003>(v);
             break;
     }
     if (boundary_->active())
     {
         boundary_->addAcceleration(state_, *W_, state_.a);
-    }
-    for (const viscosityModel& v : viscosity_)
-    {
-        v.addAcceleration(state_, *W_, eos_->c0(), state_.a);
     }
     if (state_.emptyDir >= 0)
     {

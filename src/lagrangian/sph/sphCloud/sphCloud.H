@@ -121,8 +121,14 @@ private:
         //- Cell containing p, -1 if outside the mesh
         label findCell(const point& p) const;
 
-        template<class Coeff>
-        void addPressureAcceleration(const Coeff& coeff);
+        //- Pressure and every viscosity model in one pass over the fluid
+        //  pairs; compile-time switches keep unselected terms out of it
+        template<pressureGradientForm P, bool Artificial, bool Laminar>
+        void addPairAccelerations(const viscousCoeffs& v);
+
+        //- The instantiation for the selected models
+        template<pressureGradientForm P>
+        void addPairAccelerations(const viscousCoeffs& v);
 
 public:
 

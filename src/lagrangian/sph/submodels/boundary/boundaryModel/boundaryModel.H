@@ -107,7 +107,7 @@ public:
     )
     {
         const label n = s.size();
-        #pragma omp parallel for schedule(static)
+        #pragma omp parallel for schedule(dynamic, 256)
         for (label i = 0; i < n; ++i)
         {
             Type sum(Zero);

@@ -10,6 +10,8 @@ Description
         a_i  -= sum_j m_j Pi_ij grad W_ij
     In 2D its shear viscosity is about alpha c0 h/8: keep alpha as small as
     stability allows, or it slows a dam-break front for the wrong reason.
+    The pair term is evaluated in the cloud's single momentum pass
+    (viscousCoeffs.H); this class holds and checks the coefficients.
 
 SourceFiles
     artificial.C
@@ -39,13 +41,7 @@ public:
 
     explicit artificial(const dictionary& dict);
 
-    virtual void addAcceleration
-    (
-        const sphFluidState& s,
-        const sphKernelTable& W,
-        const scalar c0,
-        vectorField& a
-    ) const;
+    virtual void addCoeffs(viscousCoeffs& coeffs) const;
 };
 
 } // End namespace viscosityModels

@@ -8,6 +8,8 @@ Description
                (r_ij . grad W_ij)/(r_ij^2 + 0.01 h_ij^2) v_ij,  mu = rho nu
     It uses the kernel's first derivative only, so it is accurate with any
     kernel of the family.
+    The pair term is evaluated in the cloud's single momentum pass
+    (viscousCoeffs.H); this class holds and checks the coefficients.
 
 SourceFiles
     laminar.C
@@ -38,13 +40,7 @@ public:
 
     virtual scalar nu() const { return nu_; }
 
-    virtual void addAcceleration
-    (
-        const sphFluidState& s,
-        const sphKernelTable& W,
-        const scalar c0,
-        vectorField& a
-    ) const;
+    virtual void addCoeffs(viscousCoeffs& coeffs) const;
 };
 
 } // End namespace viscosityModels

@@ -29,11 +29,7 @@ public:
 
     virtual bool active() const { return false; }
 
-    virtual void addAcceleration
-    (
-        const sphFluidState&, const sphKernelTable&, const scalar, vectorField&
-    ) const
-    {}
+    virtual void addCoeffs(viscousCoeffs&) const {}
 };
 
 } // End namespace viscosityModels

@@ -28,8 +28,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "PtrList.H"
 #include "runTimeSelectionTables.H"
-#include "sphFluidState.H"
-#include "sphKernelTable.H"
+#include "viscousCoeffs.H"
 
 namespace Foam
 {
@@ -64,14 +63,9 @@ public:
     //- Kinematic viscosity for the viscous time-step limit
     virtual scalar nu() const { return 0; }
 
-    //- Add the viscous acceleration of every fluid particle
-    virtual void addAcceleration
-    (
-        const sphFluidState& s,
-        const sphKernelTable& W,
-        const scalar c0,
-        vectorField& a
-    ) const = 0;
+    //- Add this model's coefficients; the cloud evaluates the pair terms
+    //  (viscousCoeffs.H) in its single momentum pass
+    virtual void addCoeffs(viscousCoeffs& coeffs) const = 0;
 };
 
 } // End namespace Foam
