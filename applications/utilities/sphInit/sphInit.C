@@ -24,7 +24,7 @@ Usage
 #include "Enum.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
-#include "closedSurface.H"
+#include "targetSurface.H"
 
 using namespace Foam;
 
@@ -170,7 +170,7 @@ int main(int argc, char *argv[])
             // Inside test and bounding box of the region
             std::function<bool(const point&)> inside;
             boundBox rb;
-            autoPtr<closedSurface> surf;
+            autoPtr<targetSurface> surf;
             if (type == "box")
             {
                 rb = boundBox(rd.get<point>("min"), rd.get<point>("max"));
@@ -206,23 +206,11 @@ int main(int argc, char *argv[])
                 (
                     runTime.constant()/"triSurface"/rd.get<fileName>("file")
                 );
-                surf.reset(new closedSurface(file));
-                if (!surf->valid())
-                {
-                    FatalIOErrorInFunction(rd)
-                        << "surface of region " << e.keyword() << ": "
-                        << surf->error().c_str() << exit(FatalIOError);
-                }
-                rb = boundBox
-                (
-                    point(surf->min()[0], surf->min()[1], surf->min()[2]),
-                    point(surf->max()[0], surf->max()[1], surf->max()[2])
-                );
-                const closedSurface& S = *surf;
-                inside = [&S](const point& p)
-                {
-                    return S.inside({p.x(), p.y(), p.z()});
-                };
+                // Closed and manifold, or a FatalIOError naming `file`
+                surf.reset(new targetSurface(file, rd, "file"));
+                rb = surf->bounds();
+                const targetSurface& S = *surf;
+                inside = [&S](const point& p) { return S.inside(p); };
             }
 
             FixedList<label, 3> lo, hi;

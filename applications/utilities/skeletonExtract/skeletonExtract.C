@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+Application
+    skeletonExtract
+
+Description
+    Extracts the skeletons named in system/skeletonDict and writes each as
+    VTK polydata (graph and contours) under
+        postProcessing/skeleton/<time>/<name>_graph.vtk, <name>_contours.vtk
+    for ParaView, next to foamToVTK's output. <time> is the start time, or
+    each key frame's time for a key-frame target. Prints the node, edge and
+    loop counts and the time each took.
+
+        reeb   { type reebGraph;      surface shape.stl; levels 16; }
+        simple { type levelCentroids; surface shape.stl; levels 16; }
+        frames { type reebGraph; levels 16; frames ({time 0; surface a.stl;}); }
+
+Usage
+    skeletonExtract [-dict <file>]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "cpuTime.H"
+#include "clockTime.H"
+#include "skeletonModel.H"
+#include "skeletonSequence.H"
+#include "skeletonVtkWriter.H"
+
+using namespace Foam;
+
+void report(const word& name, const skeleton& s, const scalar seconds)
+{
+    Info<< "    " << name << " (" << s.model() << "): "
+        << s.size() << " nodes, " << s.edges().size() << " edges, "
+        << s.nLoops() << " loops, " << s.nComponents() << " components; "
+        << s.count(skeleton::nodeType::end) << " end, "
+        << s.count(skeleton::nodeType::split) << " split, "
+        << s.count(skeleton::nodeType::merge) << " merge; "
+        << seconds << " s" << endl;
+}
+
+
+int main(int argc, char *argv[])
+{
+    argList::noParallel();
+    argList::addOption("dict", "file", "Skeleton dictionary (default system/skeletonDict)");
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    const fileName dictFile = args.getOrDefault<fileName>("dict", "system/skeletonDict");
+    IOdictionary skeletonDict
+    (
+        IOobject
+        (
+            dictFile.name(),
+            dictFile.path().isAbsolute() ? dictFile.path() : runTime.path()/dictFile.path(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    const fileName surfaceDir = runTime.path()/runTime.constant()/"triSurface";
+    const fileName outDir = runTime.path()/"postProcessing"/"skeleton";
+
+    if (skeletonDict.toc().empty())
+    {
+        FatalIOErrorInFunction(skeletonDict)
+            << "no skeletons: give one sub-dictionary per skeleton, e.g."
+            << " reeb { type reebGraph; surface shape.stl; levels 16; }"
+            << exit(FatalIOError);
+    }
+
+    for (const entry& e : skeletonDict)
+    {
+        if (!e.isDict()) continue;
+        const dictionary& dict = e.dict();
+        const word& name = e.keyword();
+        clockTime clock;
+        if (dict.found("frames"))
+        {
+            const skeletonSequence seq(dict, surfaceDir);
+            const scalar seconds = clock.timeIncrement();
+            for (label i = 0; i < seq.size(); ++i)
+            {
+                report(name + " frame " + Foam::name(i), seq.frame(i), seconds/seq.size());
+                for (const fileName& f : skeletonVtkWriter::write(seq.frame(i), outDir/Time::timeName(seq.time(i))/name))
+                {
+                    Info<< "        wrote " << f << endl;
+                }
+            }
+        }
+        else
+        {
+            const skeleton s = skeletonModel::New(dict, surfaceDir)->extract();
+            report(name, s, clock.timeIncrement());
+            for (const fileName& f : skeletonVtkWriter::write(s, outDir/runTime.timeName()/name))
+            {
+                Info<< "        wrote " << f << endl;
+            }
+        }
+    }
+
+    Info<< "End" << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+Application
+    targetShape
+
+Description
+    Writes the analytic solids named in system/targetShapeDict as closed
+    triangle surfaces constant/triSurface/<name>.stl (CGAL's implicit
+    surface mesher; edges about `size` long), so cases can make their own
+    targets:
+
+        size    0.005;
+        shapes
+        {
+            blob  { type sphere; centre (0 0 0.1); radius 0.05; }
+            ring  { type torus;  centre (0 0 0.1); axis (0 1 0); R 0.06; r 0.02; }
+        }
+
+Usage
+    targetShape [-size <edge length>]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "clockTime.H"
+#include "targetShape.H"
+#include "targetSurface.H"
+
+using namespace Foam;
+
+int main(int argc, char *argv[])
+{
+    argList::noParallel();
+    argList::addOption("size", "scalar", "Edge length (overrides the dictionary)");
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    IOdictionary dict
+    (
+        IOobject
+        (
+            "targetShapeDict",
+            runTime.system(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    const scalar size = args.getOrDefault<scalar>("size", dict.get<scalar>("size"));
+    if (size <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "size must be > 0, not " << size << exit(FatalIOError);
+    }
+    const dictionary& shapes = dict.subDict("shapes");
+    const fileName dir = runTime.path()/runTime.constant()/"triSurface";
+
+    for (const entry& e : shapes)
+    {
+        if (!e.isDict()) continue;
+        clockTime clock;
+        const fileName file = dir/(e.keyword() + ".stl");
+        targetShape::New(e.dict())->writeSTL(size, file);
+        // Read it back as a target: closed and manifold, or an error here
+        const targetSurface check(file, e.dict(), "type");
+        Info<< "    " << e.keyword() << ": " << check.nTriangles()
+            << " triangles, " << check.nComponents() << " piece(s), volume "
+            << check.volume() << ", " << clock.timeIncrement() << " s -> "
+            << file << endl;
+    }
+
+    Info<< "End" << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,61 @@
+#include "levelPlanes.H"
+#include "error.H"
+
+Foam::vector Foam::levelPlanes::readDirection(const dictionary& dict)
+{
+    const vector d = dict.getOrDefault<vector>("direction", vector(0, 0, 1));
+    if (mag(d) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "direction " << d << " is zero: give the height direction,"
+            << " e.g. direction (0 0 1);" << exit(FatalIOError);
+    }
+    return d/mag(d);
+}
+
+
+Foam::label Foam::levelPlanes::readLevels
+(
+    const dictionary& dict,
+    const label defaultLevels
+)
+{
+    const label K =
+        defaultLevels > 0
+      ? dict.getOrDefault<label>("levels", defaultLevels)
+      : dict.get<label>("levels");
+    if (K < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "levels " << K << ": the number of levels K must be >= 1"
+            << exit(FatalIOError);
+    }
+    return K;
+}
+
+
+Foam::levelPlanes::levelPlanes(const dictionary& dict, const label defaultLevels)
+:
+    d_(readDirection(dict)),
+    K_(readLevels(dict, defaultLevels)),
+    zMin_(0),
+    dz_(1),
+    shift_(0)
+{
+    // Any unit vector not parallel to d seeds the in-plane axes
+    const vector seed = mag(d_.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
+    e1_ = seed - (seed & d_)*d_;
+    e1_ /= mag(e1_);
+    e2_ = d_ ^ e1_;
+}
+
+
+void Foam::levelPlanes::setRange(const scalar zMin, const scalar zMax)
+{
+    zMin_ = zMin;
+    dz_ = max(zMax - zMin, VSMALL)/K_;
+    shift_ = 1e-7*dz_;
+}
+
+
+// ************************************************************************* //

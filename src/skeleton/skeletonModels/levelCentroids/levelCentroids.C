@@ -1,0 +1,81 @@
+#include "levelCentroids.H"
+#include "levelPlanes.H"
+#include "targetSurfaceCGAL.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace skeletonModels
+{
+    defineTypeNameAndDebug(levelCentroids, 0);
+    addToRunTimeSelectionTable(skeletonModel, levelCentroids, dictionary);
+}
+}
+
+
+Foam::skeletonModels::levelCentroids::levelCentroids
+(
+    const dictionary& dict,
+    const fileName& surfaceDir
+)
+:
+    skeletonModel(dict),
+    surfaceDir_(surfaceDir)
+{
+    levelPlanes check(dict);
+}
+
+
+Foam::skeleton Foam::skeletonModels::levelCentroids::extract() const
+{
+    const std::shared_ptr<const targetSurface> surf = readSurface(dict_, surfaceDir_);
+    const auto& mesh = surf->mesh().mesh;
+    levelPlanes L(dict_);
+    const vector& d = L.direction();
+
+    pointField P(mesh.number_of_vertices());
+    scalar zMin = VGREAT, zMax = -VGREAT;
+    for (const auto v : mesh.vertices())
+    {
+        P[v.idx()] = targetSurface::cgal::toFoam(mesh.point(v));
+        zMin = min(zMin, d & P[v.idx()]);
+        zMax = max(zMax, d & P[v.idx()]);
+    }
+    L.setRange(zMin, zMax);
+    const label K = L.K();
+
+    List<vector> sum(K, Zero);
+    labelList count(K, Zero);
+    for (const point& p : P)
+    {
+        const label k = L.slab(d & p);
+        sum[k] += p;
+        ++count[k];
+    }
+    scalarList spread(K, Zero);
+    for (const point& p : P)
+    {
+        const label k = L.slab(d & p);
+        const vector r = p - sum[k]/count[k];
+        spread[k] += magSqr(r - (r & d)*d);
+    }
+
+    DynamicList<skeleton::node> nodes;
+    DynamicList<labelPair> edges;
+    for (label k = 0; k < K; ++k)
+    {
+        if (!count[k]) continue;
+        skeleton::node nd;
+        nd.position = sum[k]/count[k];
+        nd.level = k;
+        nd.height = d & nd.position;
+        nd.size = Foam::sqrt(spread[k]/count[k]);
+        nd.contours = surf->slice(d, L.mid(k));
+        if (nodes.size()) edges.append(labelPair(nodes.size() - 1, nodes.size()));
+        nodes.append(nd);
+    }
+    return skeleton(typeName, d, std::move(nodes), std::move(edges), surf);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::skeletonModels::levelCentroids
+
+Description
+    The seed's simplified skeleton (Table 4-2): each vertex gets the level
+        k = floor((z - z_min)/(z_max - z_min) K), clamped to K - 1,
+    and each non-empty level one node at the centroid of its vertices,
+    chained level to level. Cheap but blind to branches: two arms at one
+    height become one node between them. Each node keeps every contour of
+    its level's mid-plane and, as size, the RMS in-plane distance of the
+    level's vertices from the centroid.
+
+        skeleton { type levelCentroids; surface shape.stl; levels 16; }
+
+SourceFiles
+    levelCentroids.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef skeletonModels_levelCentroids_H
+#define skeletonModels_levelCentroids_H
+
+#include "skeletonModel.H"
+
+namespace Foam
+{
+namespace skeletonModels
+{
+
+class levelCentroids
+:
+    public skeletonModel
+{
+    const fileName surfaceDir_;
+
+public:
+
+    TypeName("levelCentroids");
+
+    levelCentroids(const dictionary& dict, const fileName& surfaceDir);
+
+    virtual skeleton extract() const;
+};
+
+} // End namespace skeletonModels
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,77 @@
+#include "meanCurvature.H"
+#include "levelPlanes.H"
+#include "targetSurfaceCGAL.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <CGAL/extract_mean_curvature_flow_skeleton.h>
+
+namespace Foam
+{
+namespace skeletonModels
+{
+    defineTypeNameAndDebug(meanCurvature, 0);
+    addToRunTimeSelectionTable(skeletonModel, meanCurvature, dictionary);
+}
+}
+
+
+Foam::skeletonModels::meanCurvature::meanCurvature
+(
+    const dictionary& dict,
+    const fileName& surfaceDir
+)
+:
+    skeletonModel(dict),
+    surfaceDir_(surfaceDir)
+{
+    levelPlanes check(dict, 16);
+}
+
+
+Foam::skeleton Foam::skeletonModels::meanCurvature::extract() const
+{
+    using Mesh = targetSurface::cgal::Mesh;
+    using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
+
+    const std::shared_ptr<const targetSurface> surf = readSurface(dict_, surfaceDir_);
+    const Mesh& mesh = surf->mesh().mesh;
+    levelPlanes L(dict_, 16);
+    const vector& d = L.direction();
+    const boundBox bb = surf->bounds();
+    scalar zMin = VGREAT, zMax = -VGREAT;
+    const pointField corners(bb.points());
+    for (const point& p : corners)
+    {
+        zMin = min(zMin, d & p);
+        zMax = max(zMax, d & p);
+    }
+    L.setRange(zMin, zMax);
+
+    Skeletonization::Skeleton skel;
+    CGAL::extract_mean_curvature_flow_skeleton(mesh, skel);
+
+    DynamicList<skeleton::node> nodes;
+    for (const auto v : CGAL::make_range(vertices(skel)))
+    {
+        skeleton::node nd;
+        nd.position = targetSurface::cgal::toFoam(skel[v].point);
+        nd.height = d & nd.position;
+        nd.level = L.slab(nd.height);
+        scalar r = 0;
+        for (const auto mv : skel[v].vertices)
+        {
+            r += mag(targetSurface::cgal::toFoam(mesh.point(mv)) - nd.position);
+        }
+        nd.size = skel[v].vertices.empty() ? 0 : r/skel[v].vertices.size();
+        nodes.append(nd);
+    }
+    DynamicList<labelPair> edges;
+    for (const auto e : CGAL::make_range(boost::edges(skel)))
+    {
+        edges.append(labelPair(label(source(e, skel)), label(target(e, skel))));
+    }
+    return skeleton(typeName, d, std::move(nodes), std::move(edges), surf);
+}
+
+
+// ************************************************************************* //

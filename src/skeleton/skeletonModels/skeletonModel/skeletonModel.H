@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::skeletonModel
+
+Description
+    Base of the run-time selectable skeleton extractors (type keyword):
+        reebGraph       slabs, components and their adjacency (Table 4-1)
+        levelCentroids  one vertex centroid per level (Table 4-2)
+        meanCurvature   CGAL's mean-curvature-flow skeleton
+        pathLine        K arc-length samples along a user path
+    Surface models read `surface <file>;` from constant/triSurface (the
+    directory given to New).
+
+SourceFiles
+    skeletonModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef skeletonModel_H
+#define skeletonModel_H
+
+#include "skeleton.H"
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+namespace Foam
+{
+
+class skeletonModel
+{
+protected:
+
+    const dictionary dict_;
+
+    //- The target named by `surface` under surfaceDir
+    static std::shared_ptr<const targetSurface> readSurface
+    (
+        const dictionary& dict,
+        const fileName& surfaceDir
+    );
+
+public:
+
+    TypeName("skeletonModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        skeletonModel,
+        dictionary,
+        (const dictionary& dict, const fileName& surfaceDir),
+        (dict, surfaceDir)
+    );
+
+    explicit skeletonModel(const dictionary& dict) : dict_(dict) {}
+
+    static autoPtr<skeletonModel> New
+    (
+        const dictionary& dict,
+        const fileName& surfaceDir
+    );
+
+    virtual ~skeletonModel() = default;
+
+    //- Build the skeleton
+    virtual skeleton extract() const = 0;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,53 @@
+#include "skeletonSequence.H"
+#include "skeletonModel.H"
+
+Foam::skeletonSequence::skeletonSequence
+(
+    const dictionary& dict,
+    const fileName& surfaceDir
+)
+{
+    const List<dictionary> frameDicts(dict.lookup("frames"));
+    if (frameDicts.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "frames: give at least one { time ...; surface ...; }"
+            << exit(FatalIOError);
+    }
+    times_.setSize(frameDicts.size());
+    frames_.setSize(frameDicts.size());
+    forAll(frameDicts, i)
+    {
+        dictionary frameDict(dict);
+        frameDict.remove("frames");
+        frameDict.merge(frameDicts[i]);
+        frameDict.name() = dict.name() + "/frames/" + Foam::name(i);
+        times_[i] = frameDict.get<scalar>("time");
+        if (i > 0 && times_[i] <= times_[i - 1])
+        {
+            FatalIOErrorInFunction(dict)
+                << "frames: times must increase; frame " << i << " has time "
+                << times_[i] << " after " << times_[i - 1]
+                << exit(FatalIOError);
+        }
+        frames_.set(i, new skeleton(skeletonModel::New(frameDict, surfaceDir)->extract()));
+    }
+}
+
+
+Foam::Tuple2<Foam::label, Foam::scalar>
+Foam::skeletonSequence::interval(const scalar t) const
+{
+    if (t <= times_.first()) return {0, 0};
+    for (label i = 0; i + 1 < times_.size(); ++i)
+    {
+        if (t < times_[i + 1])
+        {
+            return {i, (t - times_[i])/(times_[i + 1] - times_[i])};
+        }
+    }
+    return {times_.size() - 1, 0};
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,36 @@
+#include "capsule.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace targetShapes
+{
+    defineTypeNameAndDebug(capsule, 0);
+    addToRunTimeSelectionTable(targetShape, capsule, dictionary);
+}
+}
+
+
+Foam::targetShapes::capsule::capsule(const dictionary& dict)
+:
+    p1_(dict.get<point>("p1")),
+    p2_(dict.get<point>("p2")),
+    radius_(dict.get<scalar>("radius"))
+{
+    if (radius_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "radius must be > 0, not " << radius_ << exit(FatalIOError);
+    }
+}
+
+
+Foam::scalar Foam::targetShapes::capsule::f(const point& p) const
+{
+    const vector a = p2_ - p1_;
+    const scalar t = min(max(((p - p1_) & a)/max(magSqr(a), VSMALL), 0.0), 1.0);
+    return mag(p - (p1_ + t*a)) - radius_;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,47 @@
+#include "torus.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace targetShapes
+{
+    defineTypeNameAndDebug(torus, 0);
+    addToRunTimeSelectionTable(targetShape, torus, dictionary);
+}
+}
+
+
+Foam::targetShapes::torus::torus(const dictionary& dict)
+:
+    centre_(dict.get<point>("centre")),
+    axis_(normalised(dict.get<vector>("axis"))),
+    R_(dict.get<scalar>("R")),
+    r_(dict.get<scalar>("r"))
+{
+    if (r_ <= 0 || R_ <= r_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "need R > r > 0, not R " << R_ << ", r " << r_
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::scalar Foam::targetShapes::torus::f(const point& p) const
+{
+    const vector q = p - centre_;
+    const scalar z = q & axis_;
+    const scalar rho = mag(q - z*axis_);
+    return Foam::sqrt(sqr(rho - R_) + sqr(z)) - r_;
+}
+
+
+Foam::point Foam::targetShapes::torus::inside() const
+{
+    // A point on the core circle
+    const vector seed = mag(axis_.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
+    return centre_ + R_*normalised(seed - (seed & axis_)*axis_);
+}
+
+
+// ************************************************************************* //
