@@ -1,0 +1,418 @@
+/*---------------------------------------------------------------------------*\
+    Skeleton library tests on shapes whose Reeb graph is known, meshed by
+    the tests themselves (targetShape, CGAL's implicit mesher): node, edge,
+    loop and type counts; node positions against analytic slab centroids
+    as the mesh is refined; contour lengths against circumferences; the
+    simplified levelCentroids merging branches; path sampling; key frames;
+    bad input.
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "skeletonModel.H"
+#include "skeletonSequence.H"
+#include "skeletonVtkWriter.H"
+#include "targetShape.H"
+#include "targetSurface.H"
+#include "mathematicalConstants.H"
+#include "OSspecific.H"
+#include "OFstream.H"
+#include "IStringStream.H"
+
+#include <functional>
+#include <map>
+#include <unistd.h>
+
+using namespace Foam;
+using constant::mathematical::pi;
+
+namespace
+{
+
+dictionary dict(const std::string& text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+//- Message of the IOerror f throws ("" and a failure if none)
+std::string ioErrorOf(const std::function<void()>& f)
+{
+    try { f(); }
+    catch (const IOerror& err) { return err.message(); }
+    ADD_FAILURE() << "no Foam::IOerror thrown";
+    return "";
+}
+
+//- Shapes written once into a temporary triSurface folder
+class skeletonShapes : public ::testing::Test
+{
+protected:
+
+    static fileName dir_;
+
+    static void SetUpTestSuite()
+    {
+        char tmpl[] = "/tmp/skeletonTests.XXXXXX";
+        dir_ = fileName(mkdtemp(tmpl));
+        const std::map<std::string, std::string> shapes =
+        {
+            {"sphere", "type sphere; centre (0 0 0); radius 1;"},
+            {"capsule", "type capsule; p1 (0 0 -1); p2 (0 0 1); radius 0.5;"},
+            {"torusRim", "type torus; centre (0 0 0); axis (0 1 0); R 1; r 0.3;"},
+            {"torusFlat", "type torus; centre (0 0 0); axis (0 0 1); R 1; r 0.3;"},
+            {"yShape", "type union; shapes ("
+                "{ type capsule; p1 (0 0 -1.2); p2 (0 0 0); radius 0.3; }"
+                "{ type capsule; p1 (0 0 0); p2 (0.8 0 1); radius 0.3; }"
+                "{ type capsule; p1 (0 0 0); p2 (-0.8 0 1); radius 0.3; });"},
+            {"twoSpheres", "type union; shapes ("
+                "{ type sphere; centre (-1.5 0 0); radius 1; }"
+                "{ type sphere; centre (1.5 0 0); radius 1; });"},
+            {"genus2", "type union; shapes ("
+                "{ type torus; centre (-0.9 0 0); axis (0 1 0); R 1; r 0.3; }"
+                "{ type torus; centre (0.9 0 0); axis (0 1 0); R 1; r 0.3; });"},
+        };
+        for (const auto& s : shapes)
+        {
+            targetShape::New(dict(s.second))->writeSTL(0.08, dir_/(s.first + ".stl"));
+        }
+        for (const scalar size : {0.2, 0.1, 0.05})
+        {
+            targetShape::New(dict(shapes.at("sphere")))
+                ->writeSTL(size, dir_/("sphere" + Foam::name(size) + ".stl"));
+        }
+    }
+
+    static void TearDownTestSuite() { rmDir(dir_); }
+
+    static skeleton extract(const std::string& text)
+    {
+        return skeletonModel::New(dict(text), dir_)->extract();
+    }
+
+    static skeleton reeb(const std::string& surface, const label K = 16)
+    {
+        return extract
+        (
+            "type reebGraph; surface " + surface + ".stl; levels "
+          + std::to_string(K) + ";"
+        );
+    }
+};
+
+fileName skeletonShapes::dir_;
+
+} // End anonymous namespace
+
+
+// Known Reeb graphs: counts of nodes, edges, loops, pieces and node types
+TEST_F(skeletonShapes, sphereIsAChainWithTwoEnds)
+{
+    const skeleton s = reeb("sphere");
+    EXPECT_EQ(s.size(), 16);
+    EXPECT_EQ(s.edges().size(), 15);
+    EXPECT_EQ(s.nLoops(), 0);
+    EXPECT_EQ(s.nComponents(), 1);
+    EXPECT_EQ(s.count(skeleton::nodeType::end), 2);
+    EXPECT_EQ(s.count(skeleton::nodeType::regular), 14);
+}
+
+TEST_F(skeletonShapes, capsuleIsAChainWithTwoEnds)
+{
+    const skeleton s = reeb("capsule", 24);
+    EXPECT_EQ(s.size(), 24);
+    EXPECT_EQ(s.nLoops(), 0);
+    EXPECT_EQ(s.count(skeleton::nodeType::end), 2);
+}
+
+TEST_F(skeletonShapes, torusOnItsRimHasOneLoop)
+{
+    const skeleton s = reeb("torusRim");
+    EXPECT_EQ(s.nLoops(), 1);
+    EXPECT_EQ(s.nComponents(), 1);
+    EXPECT_EQ(s.count(skeleton::nodeType::split), 1);
+    EXPECT_EQ(s.count(skeleton::nodeType::merge), 1);
+    EXPECT_EQ(s.count(skeleton::nodeType::end), 2);
+}
+
+TEST_F(skeletonShapes, flatTorusHasNoLoopAtTheLevels)
+{
+    // Every slab is one annulus: its outer and inner walls are one solid
+    const skeleton s = reeb("torusFlat", 8);
+    EXPECT_EQ(s.size(), 8);
+    EXPECT_EQ(s.nLoops(), 0);
+    EXPECT_EQ(s.count(skeleton::nodeType::end), 2);
+}
+
+TEST_F(skeletonShapes, yShapeHasOneBranchAndThreeEnds)
+{
+    const skeleton s = reeb("yShape");
+    EXPECT_EQ(s.nLoops(), 0);
+    EXPECT_EQ(s.count(skeleton::nodeType::split), 1);
+    EXPECT_EQ(s.count(skeleton::nodeType::merge), 0);
+    EXPECT_EQ(s.count(skeleton::nodeType::end), 3);
+}
+
+TEST_F(skeletonShapes, twoSpheresAreTwoComponents)
+{
+    const skeleton s = reeb("twoSpheres");
+    EXPECT_EQ(s.nComponents(), 2);
+    EXPECT_EQ(s.size(), 32);
+    EXPECT_EQ(s.nLoops(), 0);
+    EXPECT_EQ(s.count(skeleton::nodeType::end), 4);
+}
+
+TEST_F(skeletonShapes, genus2HasTwoLoops)
+{
+    const skeleton s = reeb("genus2");
+    EXPECT_EQ(s.nLoops(), 2);
+    EXPECT_EQ(s.nComponents(), 1);
+    EXPECT_EQ(s.count(skeleton::nodeType::split), 2);
+    EXPECT_EQ(s.count(skeleton::nodeType::merge), 2);
+}
+
+TEST_F(skeletonShapes, meanCurvatureSeesTheTorusLoop)
+{
+    const skeleton s = extract("type meanCurvature; surface torusRim.stl;");
+    EXPECT_GT(s.size(), 10);
+    EXPECT_EQ(s.nLoops(), 1);
+    EXPECT_EQ(s.nComponents(), 1);
+    // Its nodes sit on the torus's core circle (radius 1 round the y axis)
+    for (const skeleton::node& n : s.nodes())
+    {
+        EXPECT_NEAR(Foam::sqrt(sqr(n.position.x()) + sqr(n.position.z())), 1.0, 0.1);
+    }
+}
+
+
+// The simplified model merges the two arms of the Y into one node between them
+TEST_F(skeletonShapes, levelCentroidsMergesBranches)
+{
+    const skeleton lc = extract("type levelCentroids; surface yShape.stl; levels 16;");
+    const skeleton rg = reeb("yShape");
+    EXPECT_EQ(lc.size(), 16);
+    EXPECT_EQ(lc.count(skeleton::nodeType::split), 0);
+    EXPECT_EQ(lc.count(skeleton::nodeType::end), 2);
+
+    // Top level: the full model has two arm nodes at |x| ~ 0.7, the
+    // simplified one a single node near the axis, in neither arm
+    label armNodes = 0;
+    for (const skeleton::node& n : rg.nodes())
+    {
+        if (n.level == 15) { ++armNodes; EXPECT_GT(mag(n.position.x()), 0.5); }
+    }
+    EXPECT_EQ(armNodes, 2);
+    const skeleton::node& top = lc.nodes().last();
+    EXPECT_EQ(top.level, 15);
+    EXPECT_LT(mag(top.position.x()), 0.05);
+    EXPECT_FALSE(rg.inside(top.position));
+}
+
+
+// Centroids against the analytic slab centroid of a unit sphere, refined
+TEST_F(skeletonShapes, sphereNodesConvergeToSlabCentroids)
+{
+    const label K = 8;
+    scalar previous = VGREAT;
+    for (const scalar size : {0.2, 0.1, 0.05})
+    {
+        const skeleton s = reeb("sphere" + Foam::name(size), K);
+        const boundBox bb = s.surface()->bounds();
+        const scalar zMin = bb.min().z(), dz = (bb.max().z() - zMin)/K;
+        ASSERT_EQ(s.size(), K);
+        scalar err = 0;
+        for (const skeleton::node& n : s.nodes())
+        {
+            const scalar a = max(zMin + n.level*dz, -1.0);
+            const scalar b = min(zMin + (n.level + 1)*dz, 1.0);
+            const scalar V = pi*((b - a) - (pow3(b) - pow3(a))/3);
+            const scalar Mz = pi*((sqr(b) - sqr(a))/2 - (pow4(b) - pow4(a))/4);
+            err = max(err, mag(n.position - point(0, 0, Mz/V)));
+            // Size: the radius of the slab's mean cross-section
+            EXPECT_NEAR(n.size, Foam::sqrt(V/(pi*dz)), 0.03) << "size " << size;
+        }
+        Info<< "    sphere, edge " << size << ": max centroid error " << err << endl;
+        EXPECT_LT(err, previous) << "no convergence at edge length " << size;
+        previous = err;
+    }
+    EXPECT_LT(previous, 0.01);
+}
+
+
+// Contours: a sphere's mid-slab circles, and a flat torus's two circles whose
+// lengths add up to 4 pi R at every height
+TEST_F(skeletonShapes, contourLengthsMatchCircumferences)
+{
+    const label K = 8;
+    const skeleton s = reeb("sphere0.05", K);
+    const boundBox bb = s.surface()->bounds();
+    const scalar zMin = bb.min().z(), dz = (bb.max().z() - zMin)/K;
+    for (const skeleton::node& n : s.nodes())
+    {
+        const scalar z = zMin + (n.level + 0.5)*dz;
+        ASSERT_EQ(n.contours.size(), 1);
+        const scalar L = 2*pi*Foam::sqrt(1 - sqr(z));
+        EXPECT_NEAR(s.contourLength(&n - s.nodes().cdata()), L, 0.01*L);
+    }
+
+    const skeleton t = reeb("torusFlat", 6);
+    for (label i = 0; i < t.size(); ++i)
+    {
+        EXPECT_EQ(t.nodes()[i].contours.size(), 2);
+        EXPECT_NEAR(t.contourLength(i), 4*pi, 0.02*4*pi);
+    }
+}
+
+
+// Queries: nearest node, distance to a contour along a direction, signed distance
+TEST_F(skeletonShapes, queries)
+{
+    const skeleton s = reeb("sphere0.05", 8);
+    const label mid = s.nearestNode(point(0.1, 0, 0.05));
+    const skeleton::node& n = s.nodes()[mid];
+    EXPECT_LT(mag(n.position - point(0, 0, 0.06)), 0.1);
+
+    // From the node, any horizontal direction: the contour circle's radius
+    const scalar r = Foam::sqrt(1 - sqr(n.position.z()));
+    for (const vector& d : {vector(1, 0, 0), vector(0, -1, 0), vector(1, 1, 0.5)})
+    {
+        EXPECT_NEAR(s.contourDistance(mid, n.position, d), r, 0.01);
+    }
+    EXPECT_EQ(s.contourDistance(mid, n.position, vector(0, 0, 1)), VGREAT);
+
+    EXPECT_NEAR(s.signedDistance(point::zero), -1, 0.01);
+    EXPECT_NEAR(s.signedDistance(point(2, 0, 0)), 1, 0.01);
+    EXPECT_TRUE(s.inside(point(0.5, 0.5, 0)));
+    EXPECT_FALSE(s.inside(point(0.8, 0.8, 0)));
+}
+
+
+// Path-line: K arc-length samples with tangents
+TEST_F(skeletonShapes, pathLineSamplesByArcLength)
+{
+    const skeleton L = extract("type pathLine; points ((0 0 0) (1 0 0) (1 2 0)); levels 4;");
+    ASSERT_EQ(L.size(), 4);
+    // Arc length 3: samples at 0, 1, 2, 3
+    EXPECT_LT(mag(L.nodes()[1].position - point(1, 0, 0)), 1e-12);
+    EXPECT_LT(mag(L.nodes()[2].position - point(1, 1, 0)), 1e-12);
+    EXPECT_LT(mag(L.nodes()[3].position - point(1, 2, 0)), 1e-12);
+    EXPECT_LT(mag(L.nodes()[2].tangent - vector(0, 1, 0)), 1e-12);
+    EXPECT_EQ(L.count(skeleton::nodeType::end), 2);
+    EXPECT_NEAR(L.signedDistance(point(0.5, 0.3, 0)), 0.3, 1e-12);
+    EXPECT_FALSE(L.inside(point(0.5, 0, 0)));
+
+    // A spline through points of a circle: equal steps along the circle
+    std::string pts;
+    for (label i = 0; i <= 8; ++i)
+    {
+        const scalar a = 0.5*pi*i/8;
+        pts += "(" + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0)";
+    }
+    const skeleton S = extract("type pathLine; spline true; levels 5; points (" + pts + ");");
+    for (label k = 0; k < 5; ++k)
+    {
+        const scalar a = 0.5*pi*k/4;
+        EXPECT_LT(mag(S.nodes()[k].position - point(std::cos(a), std::sin(a), 0)), 2e-3);
+        // Inside the path only: the spline's end conditions bend its end
+        // tangents away from the circle's
+        if (k > 0 && k < 4)
+        {
+            EXPECT_LT(mag(S.nodes()[k].tangent - vector(-std::sin(a), std::cos(a), 0)), 0.02);
+        }
+    }
+}
+
+
+// Key frames: one skeleton per frame, intervals between their times
+TEST_F(skeletonShapes, keyFrameSequence)
+{
+    const skeletonSequence seq
+    (
+        dict
+        (
+            "type reebGraph; levels 8; frames ("
+            "{ time 0; surface sphere.stl; }"
+            "{ time 2; surface torusRim.stl; levels 16; });"
+        ),
+        dir_
+    );
+    ASSERT_EQ(seq.size(), 2);
+    EXPECT_EQ(seq.frame(0).size(), 8);
+    EXPECT_EQ(seq.frame(1).nLoops(), 1);
+    EXPECT_EQ(seq.interval(0.5).first(), 0);
+    EXPECT_DOUBLE_EQ(seq.interval(0.5).second(), 0.25);
+    EXPECT_EQ(seq.interval(3).first(), 1);
+    EXPECT_EQ(seq.interval(-1).first(), 0);
+}
+
+
+// VTK: both files appear, with the node and loop counts in them
+TEST_F(skeletonShapes, vtkFilesHoldTheGraph)
+{
+    const skeleton s = reeb("torusRim", 8);
+    const List<fileName> files = skeletonVtkWriter::write(s, dir_/"vtk"/"torus");
+    ASSERT_EQ(files.size(), 2);
+    for (const fileName& f : files) EXPECT_TRUE(isFile(f)) << f;
+    EXPECT_FALSE(isFile(files[0] + ".tmp"));
+    std::ifstream is(files[0]);
+    std::string text((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("POINTS " + std::to_string(s.size()) + " double"), std::string::npos);
+    EXPECT_NE(text.find("LINES " + std::to_string(s.edges().size()) + " "), std::string::npos);
+}
+
+
+// Bad input: clear IOerrors naming what is wrong
+TEST_F(skeletonShapes, badInputErrors)
+{
+    auto bad = [](const std::string& text, const std::vector<std::string>& words)
+    {
+        const std::string msg = ioErrorOf([&]() { extract(text); });
+        for (const auto& w : words)
+        {
+            EXPECT_NE(msg.find(w), std::string::npos) << "'" << w << "' not in:\n" << msg;
+        }
+    };
+    bad("type reebGraph; surface missing.stl; levels 8;", {"missing.stl", "surface", "no such file"});
+    bad("type reebGraph; surface sphere.stl; levels 0;", {"levels", ">= 1"});
+    bad("type reebGraph; surface sphere.stl; levels 8; direction (0 0 0);", {"direction", "zero"});
+    bad("type pathLine; points ((0 0 0));", {"points", "at least 2"});
+    bad("type reebGraf; surface sphere.stl; levels 8;", {"reebGraf", "reebGraph", "pathLine"});
+
+    // An open surface: one triangle
+    {
+        OFstream os(dir_/"open.stl");
+        os  << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+            << "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+    }
+    bad("type reebGraph; surface open.stl; levels 8;", {"open.stl", "not closed"});
+
+    // Non-manifold: two closed tetrahedra sharing one edge
+    {
+        OFstream os(dir_/"bowtie.off");
+        os  << "OFF\n6 8 0\n0 0 0\n1 0 0\n0.5 1 0.3\n0.5 0.2 1\n"
+            << "0.5 -1 0.3\n0.5 -0.2 -1\n"
+            << "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"
+            << "3 0 4 1\n3 0 1 5\n3 1 4 5\n3 0 5 4\n";
+    }
+    bad("type reebGraph; surface bowtie.off; levels 8;", {"bowtie.off", "manifold"});
+
+    // Key frames out of order
+    const std::string msg = ioErrorOf
+    (
+        [&]()
+        {
+            skeletonSequence
+            (
+                dict
+                (
+                    "type reebGraph; levels 8; frames ("
+                    "{ time 1; surface sphere.stl; } { time 0.5; surface sphere.stl; });"
+                ),
+                dir_
+            );
+        }
+    );
+    EXPECT_NE(msg.find("increase"), std::string::npos) << msg;
+}
+
+
+// ************************************************************************* //
