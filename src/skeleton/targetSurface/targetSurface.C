@@ -101,6 +101,20 @@ Foam::label Foam::targetSurface::nComponents() const
 }
 
 
+std::pair<Foam::scalar, Foam::scalar>
+Foam::targetSurface::heightRange(const vector& d) const
+{
+    scalar lo = VGREAT, hi = -VGREAT;
+    for (const auto v : cgal_->mesh.vertices())
+    {
+        const scalar z = d & cgal::toFoam(cgal_->mesh.point(v));
+        lo = min(lo, z);
+        hi = max(hi, z);
+    }
+    return {lo, hi};
+}
+
+
 Foam::scalar Foam::targetSurface::volume() const
 {
     return PMP::volume(cgal_->mesh);

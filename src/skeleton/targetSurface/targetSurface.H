@@ -55,6 +55,9 @@ public:
     //- Connected surface pieces (two separate spheres: 2)
     label nComponents() const;
 
+    //- Lowest and highest vertex heights d.x
+    std::pair<scalar, scalar> heightRange(const vector& d) const;
+
     //- Enclosed volume
     scalar volume() const;
 

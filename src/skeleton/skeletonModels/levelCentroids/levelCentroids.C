@@ -19,8 +19,7 @@ Foam::skeletonModels::levelCentroids::levelCentroids
     const fileName& surfaceDir
 )
 :
-    skeletonModel(dict),
-    surfaceDir_(surfaceDir)
+    skeletonModel(dict, surfaceDir)
 {
     levelPlanes check(dict);
 }
@@ -28,21 +27,17 @@ Foam::skeletonModels::levelCentroids::levelCentroids
 
 Foam::skeleton Foam::skeletonModels::levelCentroids::extract() const
 {
-    const std::shared_ptr<const targetSurface> surf = readSurface(dict_, surfaceDir_);
+    const std::shared_ptr<const targetSurface> surf = readSurface();
     const auto& mesh = surf->mesh().mesh;
-    levelPlanes L(dict_);
+    const levelPlanes L(planes(*surf));
     const vector& d = L.direction();
+    const label K = L.K();
 
     pointField P(mesh.number_of_vertices());
-    scalar zMin = VGREAT, zMax = -VGREAT;
     for (const auto v : mesh.vertices())
     {
         P[v.idx()] = targetSurface::cgal::toFoam(mesh.point(v));
-        zMin = min(zMin, d & P[v.idx()]);
-        zMax = max(zMax, d & P[v.idx()]);
     }
-    L.setRange(zMin, zMax);
-    const label K = L.K();
 
     List<vector> sum(K, Zero);
     labelList count(K, Zero);

@@ -32,8 +32,6 @@ class levelCentroids
 :
     public skeletonModel
 {
-    const fileName surfaceDir_;
-
 public:
 
     TypeName("levelCentroids");

@@ -21,8 +21,7 @@ Foam::skeletonModels::meanCurvature::meanCurvature
     const fileName& surfaceDir
 )
 :
-    skeletonModel(dict),
-    surfaceDir_(surfaceDir)
+    skeletonModel(dict, surfaceDir)
 {
     levelPlanes check(dict, 16);
 }
@@ -33,19 +32,10 @@ Foam::skeleton Foam::skeletonModels::meanCurvature::extract() const
     using Mesh = targetSurface::cgal::Mesh;
     using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
 
-    const std::shared_ptr<const targetSurface> surf = readSurface(dict_, surfaceDir_);
+    const std::shared_ptr<const targetSurface> surf = readSurface();
     const Mesh& mesh = surf->mesh().mesh;
-    levelPlanes L(dict_, 16);
+    const levelPlanes L(planes(*surf, 16));
     const vector& d = L.direction();
-    const boundBox bb = surf->bounds();
-    scalar zMin = VGREAT, zMax = -VGREAT;
-    const pointField corners(bb.points());
-    for (const point& p : corners)
-    {
-        zMin = min(zMin, d & p);
-        zMax = max(zMax, d & p);
-    }
-    L.setRange(zMin, zMax);
 
     Skeletonization::Skeleton skel;
     CGAL::extract_mean_curvature_flow_skeleton(mesh, skel);

@@ -31,8 +31,6 @@ class meanCurvature
 :
     public skeletonModel
 {
-    const fileName surfaceDir_;
-
 public:
 
     TypeName("meanCurvature");

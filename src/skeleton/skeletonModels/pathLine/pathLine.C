@@ -16,10 +16,10 @@ namespace skeletonModels
 Foam::skeletonModels::pathLine::pathLine
 (
     const dictionary& dict,
-    const fileName&
+    const fileName& surfaceDir
 )
 :
-    skeletonModel(dict),
+    skeletonModel(dict, surfaceDir),
     points_(dict.get<pointField>("points")),
     spline_(dict.getOrDefault<bool>("spline", false)),
     K_(levelPlanes::readLevels(dict, max(points_.size(), label(2))))

@@ -95,8 +95,7 @@ Foam::skeletonModels::reebGraph::reebGraph
     const fileName& surfaceDir
 )
 :
-    skeletonModel(dict),
-    surfaceDir_(surfaceDir)
+    skeletonModel(dict, surfaceDir)
 {
     levelPlanes check(dict);   // fail on bad levels/direction before any work
 }
@@ -107,10 +106,10 @@ Foam::skeletonModels::reebGraph::reebGraph
 Foam::skeleton Foam::skeletonModels::reebGraph::extract() const
 {
     using Mesh = targetSurface::cgal::Mesh;
-    const std::shared_ptr<const targetSurface> surf = readSurface(dict_, surfaceDir_);
+    const std::shared_ptr<const targetSurface> surf = readSurface();
     const targetSurface::cgal& S = surf->mesh();
     const Mesh& mesh = S.mesh;
-    levelPlanes L(dict_);
+    levelPlanes L(planes(*surf));
     const vector& d = L.direction();
 
     // Local coordinates (e1, e2, d) about the box centre: small numbers in
@@ -125,17 +124,15 @@ Foam::skeleton Foam::skeletonModels::reebGraph::extract() const
     {
         return c0 + x.x()*L.e1() + x.y()*L.e2() + x.z()*d;
     };
+    // Heights relative to the centre too (slices add h0 back)
     const scalar h0 = d & c0;
+    L.setRange(L.zMin() - h0, L.zMax() - h0);
 
     std::vector<vector> X(mesh.number_of_vertices());
-    scalar zMin = VGREAT, zMax = -VGREAT;
     for (const auto v : mesh.vertices())
     {
         X[v.idx()] = toLocal(targetSurface::cgal::toFoam(mesh.point(v)));
-        zMin = min(zMin, X[v.idx()].z());
-        zMax = max(zMax, X[v.idx()].z());
     }
-    L.setRange(zMin, zMax);
     const label K = L.K();
 
     // Pieces: one per (face, slab it spans)

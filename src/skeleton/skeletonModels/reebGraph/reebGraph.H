@@ -42,8 +42,6 @@ class reebGraph
 :
     public skeletonModel
 {
-    const fileName surfaceDir_;
-
 public:
 
     TypeName("reebGraph");

@@ -19,16 +19,37 @@ Foam::autoPtr<Foam::skeletonModel> Foam::skeletonModel::New
 }
 
 
-std::shared_ptr<const Foam::targetSurface> Foam::skeletonModel::readSurface
+Foam::skeletonModel::skeletonModel
 (
     const dictionary& dict,
     const fileName& surfaceDir
 )
+:
+    dict_(dict),
+    surfaceDir_(surfaceDir)
+{}
+
+
+std::shared_ptr<const Foam::targetSurface>
+Foam::skeletonModel::readSurface() const
 {
-    fileName name(dict.get<fileName>("surface"));
+    fileName name(dict_.get<fileName>("surface"));
     name.expand();
-    const fileName file = name.isAbsolute() ? name : surfaceDir/name;
-    return std::make_shared<const targetSurface>(file, dict, "surface");
+    const fileName file = name.isAbsolute() ? name : surfaceDir_/name;
+    return std::make_shared<const targetSurface>(file, dict_, "surface");
+}
+
+
+Foam::levelPlanes Foam::skeletonModel::planes
+(
+    const targetSurface& surf,
+    const label defaultLevels
+) const
+{
+    levelPlanes L(dict_, defaultLevels);
+    const auto range = surf.heightRange(L.direction());
+    L.setRange(range.first, range.second);
+    return L;
 }
 
 

@@ -20,6 +20,7 @@ SourceFiles
 #define skeletonModel_H
 
 #include "skeleton.H"
+#include "levelPlanes.H"
 #include "dictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
@@ -32,13 +33,13 @@ class skeletonModel
 protected:
 
     const dictionary dict_;
+    const fileName surfaceDir_;
 
     //- The target named by `surface` under surfaceDir
-    static std::shared_ptr<const targetSurface> readSurface
-    (
-        const dictionary& dict,
-        const fileName& surfaceDir
-    );
+    std::shared_ptr<const targetSurface> readSurface() const;
+
+    //- The level planes of dict_ spanning surf along their direction
+    levelPlanes planes(const targetSurface& surf, const label defaultLevels = -1) const;
 
 public:
 
@@ -53,7 +54,7 @@ public:
         (dict, surfaceDir)
     );
 
-    explicit skeletonModel(const dictionary& dict) : dict_(dict) {}
+    skeletonModel(const dictionary& dict, const fileName& surfaceDir);
 
     static autoPtr<skeletonModel> New
     (
