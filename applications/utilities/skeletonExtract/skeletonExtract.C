@@ -8,7 +8,8 @@ Description
         postProcessing/skeleton/<time>/<name>_graph.vtk, <name>_contours.vtk
     for ParaView, next to foamToVTK's output. <time> is the start time, or
     each key frame's time for a key-frame target. Prints the node, edge and
-    loop counts and the time each took.
+    loop counts and the seconds each took (extraction, and reading and
+    checking the surface apart).
 
         reeb   { type reebGraph;      surface shape.stl; levels 16; }
         simple { type levelCentroids; surface shape.stl; levels 16; }
@@ -30,7 +31,7 @@ Usage
 
 using namespace Foam;
 
-void report(const word& name, const skeleton& s, const scalar seconds)
+void report(const word& name, const skeleton& s, const scalar readSeconds, const scalar seconds)
 {
     Info<< "    " << name << " (" << s.model() << "): "
         << s.size() << " nodes, " << s.edges().size() << " edges, "
@@ -38,7 +39,7 @@ void report(const word& name, const skeleton& s, const scalar seconds)
         << s.count(skeleton::nodeType::end) << " end, "
         << s.count(skeleton::nodeType::split) << " split, "
         << s.count(skeleton::nodeType::merge) << " merge; "
-        << seconds << " s" << endl;
+        << seconds << " s (reading the surface " << readSeconds << " s)" << endl;
 }
 
 
@@ -85,7 +86,8 @@ int main(int argc, char *argv[])
             const scalar seconds = clock.timeIncrement();
             for (label i = 0; i < seq.size(); ++i)
             {
-                report(name + " frame " + Foam::name(i), seq.frame(i), seconds/seq.size());
+                // Reading and extraction are not split for key frames
+                report(name + " frame " + Foam::name(i), seq.frame(i), 0, seconds/seq.size());
                 for (const fileName& f : skeletonVtkWriter::write(seq.frame(i), outDir/Time::timeName(seq.time(i))/name))
                 {
                     Info<< "        wrote " << f << endl;
@@ -94,8 +96,10 @@ int main(int argc, char *argv[])
         }
         else
         {
-            const skeleton s = skeletonModel::New(dict, surfaceDir)->extract();
-            report(name, s, clock.timeIncrement());
+            const autoPtr<skeletonModel> model = skeletonModel::New(dict, surfaceDir);
+            const scalar readSeconds = clock.timeIncrement();
+            const skeleton s = model->extract();
+            report(name, s, readSeconds, clock.timeIncrement());
             for (const fileName& f : skeletonVtkWriter::write(s, outDir/runTime.timeName()/name))
             {
                 Info<< "        wrote " << f << endl;

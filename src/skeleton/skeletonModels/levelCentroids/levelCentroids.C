@@ -21,13 +21,14 @@ Foam::skeletonModels::levelCentroids::levelCentroids
 :
     skeletonModel(dict, surfaceDir)
 {
-    levelPlanes check(dict);
+    levelPlanes check(dict);   // bad levels/direction fail before reading
+    readSurface();
 }
 
 
 Foam::skeleton Foam::skeletonModels::levelCentroids::extract() const
 {
-    const std::shared_ptr<const targetSurface> surf = readSurface();
+    const std::shared_ptr<const targetSurface>& surf = surface_;
     const auto& mesh = surf->mesh().mesh;
     const levelPlanes L(planes(*surf));
     const vector& d = L.direction();

@@ -3,7 +3,9 @@
 #include "targetSurfaceCGAL.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include "sigFpe.H"
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
+#include <CGAL/Random.h>
 
 namespace Foam
 {
@@ -23,7 +25,8 @@ Foam::skeletonModels::meanCurvature::meanCurvature
 :
     skeletonModel(dict, surfaceDir)
 {
-    levelPlanes check(dict, 16);
+    levelPlanes check(dict, 16);   // bad levels/direction fail before reading
+    readSurface();
 }
 
 
@@ -32,13 +35,20 @@ Foam::skeleton Foam::skeletonModels::meanCurvature::extract() const
     using Mesh = targetSurface::cgal::Mesh;
     using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
 
-    const std::shared_ptr<const targetSurface> surf = readSurface();
+    const std::shared_ptr<const targetSurface>& surf = surface_;
     const Mesh& mesh = surf->mesh().mesh;
     const levelPlanes L(planes(*surf, 16));
     const vector& d = L.direction();
 
     Skeletonization::Skeleton skel;
-    CGAL::extract_mean_curvature_flow_skeleton(mesh, skel);
+    {
+        // CGAL's flat-triangle splitting divides by zero on purpose on
+        // fine meshes: OpenFOAM's FPE trap would kill it. A fixed seed
+        // makes the result repeatable.
+        sigFpe::ignore noTrap;
+        CGAL::get_default_random() = CGAL::Random(0);
+        CGAL::extract_mean_curvature_flow_skeleton(mesh, skel);
+    }
 
     DynamicList<skeleton::node> nodes;
     for (const auto v : CGAL::make_range(vertices(skel)))

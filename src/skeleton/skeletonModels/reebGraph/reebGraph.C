@@ -97,7 +97,8 @@ Foam::skeletonModels::reebGraph::reebGraph
 :
     skeletonModel(dict, surfaceDir)
 {
-    levelPlanes check(dict);   // fail on bad levels/direction before any work
+    levelPlanes check(dict);   // bad levels/direction fail before reading
+    readSurface();
 }
 
 
@@ -106,7 +107,7 @@ Foam::skeletonModels::reebGraph::reebGraph
 Foam::skeleton Foam::skeletonModels::reebGraph::extract() const
 {
     using Mesh = targetSurface::cgal::Mesh;
-    const std::shared_ptr<const targetSurface> surf = readSurface();
+    const std::shared_ptr<const targetSurface>& surf = surface_;
     const targetSurface::cgal& S = surf->mesh();
     const Mesh& mesh = S.mesh;
     levelPlanes L(planes(*surf));

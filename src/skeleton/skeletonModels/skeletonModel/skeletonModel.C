@@ -30,13 +30,12 @@ Foam::skeletonModel::skeletonModel
 {}
 
 
-std::shared_ptr<const Foam::targetSurface>
-Foam::skeletonModel::readSurface() const
+void Foam::skeletonModel::readSurface()
 {
     fileName name(dict_.get<fileName>("surface"));
     name.expand();
     const fileName file = name.isAbsolute() ? name : surfaceDir_/name;
-    return std::make_shared<const targetSurface>(file, dict_, "surface");
+    surface_ = std::make_shared<const targetSurface>(file, dict_, "surface");
 }
 
 

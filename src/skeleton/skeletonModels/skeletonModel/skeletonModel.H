@@ -35,8 +35,12 @@ protected:
     const dictionary dict_;
     const fileName surfaceDir_;
 
-    //- The target named by `surface` under surfaceDir
-    std::shared_ptr<const targetSurface> readSurface() const;
+    //- The target (surface models), read when the model is constructed
+    //  so that extract() times the algorithm alone
+    std::shared_ptr<const targetSurface> surface_;
+
+    //- Read the target named by `surface` under surfaceDir into surface_
+    void readSurface();
 
     //- The level planes of dict_ spanning surf along their direction
     levelPlanes planes(const targetSurface& surf, const label defaultLevels = -1) const;

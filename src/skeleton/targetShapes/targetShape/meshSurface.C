@@ -6,6 +6,7 @@
 #include <CGAL/Implicit_surface_3.h>
 #include <CGAL/IO/facets_in_complex_2_to_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Random.h>
 #include <functional>
 #include <vector>
 #include <array>
@@ -25,6 +26,9 @@ void Foam::targetShape::meshSurface
 
     DynamicList<point> P;
     DynamicList<face> F;
+    // The mesher seeds itself from CGAL's default generator: fix it so the
+    // same dictionary gives the same surface
+    CGAL::get_default_random() = CGAL::Random(0);
     for (const targetShape& piece : pieces())
     {
         Tr tr;
