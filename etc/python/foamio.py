@@ -95,3 +95,19 @@ def read_cloud_field(path):
     vector = body.lstrip().startswith('(')
     vals = np.array(body.replace('(', ' ').replace(')', ' ').split(), float)
     return vals.reshape(n, 3) if vector else vals
+
+
+def cloud_difference(case_a, case_b, time, cloud='sph'):
+    """Particle counts of both cases' clouds at a time and the largest
+    differences of position and velocity, particles matched by origId."""
+    def load(case):
+        d = os.path.join(case, time, 'lagrangian', cloud)
+        ids = read_cloud_field(os.path.join(d, 'origId')).astype(int)
+        order = np.argsort(ids)
+        return (read_positions(os.path.join(d, 'positions'))[order],
+                read_cloud_field(os.path.join(d, 'U'))[order], len(ids))
+    xa, ua, na = load(case_a)
+    xb, ub, nb = load(case_b)
+    if na != nb:
+        return na, nb, float('inf'), float('inf')
+    return na, nb, np.abs(xa - xb).max(), np.abs(ua - ub).max()

@@ -74,6 +74,7 @@ int main(int argc, char *argv[])
         << "  particle-steps/s = "
         << cloud.state().size()*step/max(scalar(wallStart.elapsed()), SMALL)
         << "  particles lost = " << cloud.nLost()
+        << "  neighbour lists built = " << cloud.nListBuilds()
         << "  mass = " << cloud.totalMass() << nl
         << "WallTime = " << scalar(wallStart.elapsed()) << " s" << nl;
 

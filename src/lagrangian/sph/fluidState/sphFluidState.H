@@ -46,9 +46,15 @@ public:
         scalarField m;
         labelList id;
 
-        //- Fluid neighbours (excluding self) and boundary neighbours
+        //- Fluid neighbours (excluding self) and boundary neighbours: all
+        //  pairs within listKappa h_ij, which exceeds the kernel's support
+        //  by a skin (Verlet lists; pairs past the support add exactly 0)
         neighbourList fluidNbr;
         neighbourList wallNbr;
+        scalar listKappa = 0;
+
+        //- Positions when the lists were built (empty: build them)
+        pointField xListed;
 
         //- Per fluid pair k: (dW/dr)/r at h_ij, so grad W_ij = gradW[k] r_ij.
         //  Filled with the density sum, so the force loops of every model
@@ -90,6 +96,7 @@ public:
         };
         reorder(x); reorder(U); reorder(a); reorder(rho);
         reorder(p); reorder(h); reorder(m); reorder(id);
+        xListed.clear();
     }
 
     //- Total fluid mass

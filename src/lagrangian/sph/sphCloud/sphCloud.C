@@ -57,11 +57,21 @@ Foam::sphCloud::sphCloud
     (
         densityNames.getOrDefault("density", dict_, densityForm::summation)
     ),
+    neighbourSkin_(dict_.getOrDefault<scalar>("neighbourSkin", 0.1)),
     eulerianOutput_(dict_.getOrDefault<bool>("eulerianOutput", false)),
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
-    nLost_(0)
+    nLost_(0),
+    nListBuilds_(0)
 {
+    if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "neighbourSkin " << neighbourSkin_ << ": give a fraction of the"
+            << " kernel support in [0, 1] (default 0.1)" << exit(FatalIOError);
+    }
+    state_.listKappa = sphKernel::kappa*(1 + neighbourSkin_);
+
     if (dict_.found("damping"))
     {
         const dictionary& d = dict_.subDict("damping");
@@ -192,23 +202,37 @@ void Foam::sphCloud::readState()
 }
 
 
-void Foam::sphCloud::updateNeighbours()
+void Foam::sphCloud::updateNeighbours(const bool force)
 {
-    const scalar support = sphKernel::kappa*max(state_.h);
-    if (support > grid_.support()*(1 + 1e-12) || grid_.nCells() <= 1)
+    sphFluidState& s = state_;
+    const label n = s.size();
+    const scalar hMax = max(s.h);
+    if (!force && s.xListed.size() == n)
     {
-        grid_.reset(domain_, support, mesh_.solutionD());
+        // A pair now inside the support was within support + 2 max|dx|
+        // when listed: still complete while 2 max|dx| <= skin support
+        scalar move2 = 0;
+        #pragma omp parallel for schedule(static) reduction(max:move2)
+        for (label i = 0; i < n; ++i)
+        {
+            move2 = max(move2, magSqr(s.x[i] - s.xListed[i]));
+        }
+        if (4*move2 <= sqr(neighbourSkin_*sphKernel::kappa*hMax)) return;
     }
-    state_.permute(grid_.sort(state_.x));
-    grid_.neighbours
-    (
-        state_.x, state_.h, state_.x, state_.h,
-        sphKernel::kappa, true, state_.fluidNbr
-    );
+
+    const scalar reach = s.listKappa*hMax;
+    if (reach > grid_.support()*(1 + 1e-12) || grid_.nCells() <= 1)
+    {
+        grid_.reset(domain_, reach, mesh_.solutionD());
+    }
+    s.permute(grid_.sort(s.x));
+    grid_.neighbours(s.x, s.h, s.x, s.h, s.listKappa, true, s.fluidNbr);
     if (boundary_->active())
     {
-        boundary_->findNeighbours(state_);
+        boundary_->findNeighbours(s);
     }
+    s.xListed = s.x;
+    ++nListBuilds_;
 }
 
 
@@ -326,7 +350,8 @@ void Foam::sphCloud::computeAccelerations()
     updateNeighbours();
     if (smoothingLength_->correct(state_, *W_))
     {
-        updateNeighbours();
+        // New h: the lists' reach changed with it
+        updateNeighbours(true);
     }
     computeDensity();
     eos_->correct(state_.rho, state_.p);

@@ -89,6 +89,11 @@ private:
 
     pressureGradientForm pressureGradient_;
     densityForm density_;
+
+    //- Verlet skin: the neighbour lists reach (1 + skin) times the kernel
+    //  support and are rebuilt only when some particle has moved half the
+    //  skin. `neighbourSkin 0.1;` (default; 0 rebuilds every step)
+    const scalar neighbourSkin_;
     bool eulerianOutput_;
 
     //- Optional settling (dynamic relaxation): velocities decay with time
@@ -101,6 +106,9 @@ private:
     //- Particles found outside the mesh at write times (must stay 0)
     label nLost_;
 
+    //- Times the neighbour lists were built
+    label nListBuilds_;
+
     // Private member functions
 
         //- Fill the arrays from the particles read
@@ -109,8 +117,9 @@ private:
         //- Set 2D/3D from the mesh
         void setGeometry();
 
-        //- Cell sort, fluid and wall neighbour lists
-        void updateNeighbours();
+        //- Cell sort, fluid and wall neighbour lists, when forced or when a
+        //  particle has moved half the skin since they were built
+        void updateNeighbours(const bool force = false);
 
         //- Pair kernel gradients and, for summation, the density
         void computeDensity();
@@ -152,6 +161,7 @@ public:
         const IOdictionary& dict() const { return dict_; }
         label nDim() const { return state_.nDim; }
         label nLost() const { return nLost_; }
+        label nListBuilds() const { return nListBuilds_; }
 
 
     // Evolution

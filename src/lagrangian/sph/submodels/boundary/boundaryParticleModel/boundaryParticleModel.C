@@ -26,7 +26,7 @@ void Foam::boundaryParticleModel::setParticles
 )
 {
     const scalar h = max(s.h);
-    grid_.reset(mesh_.bounds(), sphKernel::kappa*h, mesh_.solutionD());
+    grid_.reset(mesh_.bounds(), s.listKappa*h, mesh_.solutionD());
     s.xb = pointField(xb, grid_.sort(xb));
     s.hb.setSize(s.xb.size(), h);
 }
@@ -36,5 +36,5 @@ void Foam::boundaryParticleModel::findNeighbours(sphFluidState& s) const
 {
     // Particles behind the walls fall in the grid's edge cells (the grid
     // box is the mesh), which the fluid next to the wall still scans
-    grid_.neighbours(s.x, s.h, s.xb, s.hb, sphKernel::kappa, false, s.wallNbr);
+    grid_.neighbours(s.x, s.h, s.xb, s.hb, s.listKappa, false, s.wallNbr);
 }
