@@ -236,31 +236,53 @@ void Foam::sphCloud::updateNeighbours(const bool force)
 }
 
 
-void Foam::sphCloud::computeDensity()
+Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
+(
+    const bool pairGradients,
+    const bool walls
+)
 {
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
     const label n = s.size();
-    state_.gradW.setSize(s.fluidNbr.nPairs());
+    if (pairGradients) state_.gradW.setSize(s.fluidNbr.nPairs());
     DynamicList<scalar>& gradW = state_.gradW;
+    tmp<scalarField> trho(new scalarField(n));
+    scalarField& rho = trho.ref();
     #pragma omp parallel for schedule(dynamic, 256)
     for (label i = 0; i < n; ++i)
     {
-        scalar rho = s.m[i]*W.W(0, s.h[i]);
+        scalar sum = s.m[i]*W.W(0, s.h[i]);
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
             const label j = s.fluidNbr[k];
             const scalar r = mag(s.x[i] - s.x[j]);
             const scalar hij = 0.5*(s.h[i] + s.h[j]);
-            rho += s.m[j]*W.W(r, hij);
-            gradW[k] = r > VSMALL ? W.dWdr(r, hij)/r : 0;
+            sum += s.m[j]*W.W(r, hij);
+            if (pairGradients) gradW[k] = r > VSMALL ? W.dWdr(r, hij)/r : 0;
         }
-        if (density_ == densityForm::summation) state_.rho[i] = rho;
+        rho[i] = sum;
     }
-    if (density_ == densityForm::summation && boundary_->active())
+    if (walls && boundary_->active())
     {
-        boundary_->addDensity(state_, W, state_.rho);
+        boundary_->addDensity(state_, W, rho);
     }
+    return trho;
+}
+
+
+void Foam::sphCloud::computeDensity()
+{
+    const bool summation = density_ == densityForm::summation;
+    tmp<scalarField> rho = densitySum(true, summation);
+    if (summation) state_.rho = rho;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity()
+{
+    updateNeighbours(true);
+    return densitySum(false, true);
 }
 
 
@@ -348,7 +370,13 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
 void Foam::sphCloud::computeAccelerations()
 {
     updateNeighbours();
-    if (smoothingLength_->correct(state_, *W_))
+    if
+    (
+        smoothingLength_->correct
+        (
+            state_, *W_, [this]() { return summationDensity(); }
+        )
+    )
     {
         // New h: the lists' reach changed with it
         updateNeighbours(true);

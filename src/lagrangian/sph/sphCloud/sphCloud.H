@@ -121,8 +121,16 @@ private:
         //  particle has moved half the skin since they were built
         void updateNeighbours(const bool force = false);
 
+        //- Sum_j m_j W_ij (+ walls) into a new field; with pairGradients
+        //  also the per-pair (dW/dr)/r the force loops reuse
+        tmp<scalarField> densitySum(const bool pairGradients, const bool walls);
+
         //- Pair kernel gradients and, for summation, the density
         void computeDensity();
+
+        //- Summation density at the current h into a new field (lists
+        //  rebuilt for that h; the state's density untouched)
+        tmp<scalarField> summationDensity();
 
         //- Continuity: rho += dt sum_j m_j v_ij . grad W_ij (+ walls)
         void integrateDensity(const scalar dt);

@@ -25,7 +25,7 @@ Foam::smoothingLengthModels::fixed::fixed(const dictionary& dict)
 }
 
 
-void Foam::smoothingLengthModels::fixed::initialise(sphFluidState& s) const
+void Foam::smoothingLengthModels::fixed::initialise(sphFluidState& s)
 {
     if (h_ > 0) s.h = h_;
 }

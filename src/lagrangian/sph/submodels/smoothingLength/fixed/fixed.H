@@ -34,9 +34,9 @@ public:
 
     explicit fixed(const dictionary& dict);
 
-    virtual void initialise(sphFluidState& s) const;
+    virtual void initialise(sphFluidState& s);
 
-    virtual bool correct(sphFluidState&, const sphKernelTable&) const
+    virtual bool correct(sphFluidState&, const sphKernelTable&, const densityFunction&)
     {
         return false;
     }

@@ -21,6 +21,8 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "sphFluidState.H"
 #include "sphKernelTable.H"
+#include "tmp.H"
+#include <functional>
 
 namespace Foam
 {
@@ -47,10 +49,19 @@ public:
     virtual ~smoothingLengthModel() = default;
 
     //- Set h once the particles are read
-    virtual void initialise(sphFluidState& s) const = 0;
+    virtual void initialise(sphFluidState& s) = 0;
+
+    //- Summation density at the particles' current h, walls included,
+    //  leaving the cloud's own density alone: an adaptive model's pilot
+    using densityFunction = std::function<tmp<scalarField>()>;
 
     //- Update h for the current positions; false if h did not change
-    virtual bool correct(sphFluidState& s, const sphKernelTable& W) const = 0;
+    virtual bool correct
+    (
+        sphFluidState& s,
+        const sphKernelTable& W,
+        const densityFunction& density
+    ) = 0;
 };
 
 } // End namespace Foam

@@ -1,0 +1,121 @@
+#include "adaptiveDensity.H"
+#include "addToRunTimeSelectionTable.H"
+#include <algorithm>
+
+namespace Foam
+{
+namespace smoothingLengthModels
+{
+    defineTypeNameAndDebug(adaptiveDensity, 0);
+    addToRunTimeSelectionTable(smoothingLengthModel, adaptiveDensity, dictionary);
+}
+}
+
+
+const Foam::Enum<Foam::smoothingLengthModels::adaptiveDensity::meanType>
+Foam::smoothingLengthModels::adaptiveDensity::meanTypeNames
+({
+    { meanType::geometric, "geometric" },
+    { meanType::arithmetic, "arithmetic" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::smoothingLengthModels::adaptiveDensity::adaptiveDensity
+(
+    const dictionary& dict
+)
+:
+    smoothingLengthModel(dict),
+    dict_(dict),
+    h0_(dict.get<scalar>("h0")),
+    epsilon_(dict.getOrDefault<scalar>("epsilon", -1)),
+    mean_(meanTypeNames.getOrDefault("mean", dict, meanType::geometric)),
+    trim_(dict.getOrDefault<scalar>("trim", 0)),
+    hMin_(dict.getOrDefault<scalar>("hMin", 0.25*h0_)),
+    hMax_(dict.getOrDefault<scalar>("hMax", 4*h0_)),
+    interval_(dict.getOrDefault<label>("interval", 1)),
+    calls_(0)
+{
+    auto fail = [&](const char* what)
+    {
+        FatalIOErrorInFunction(dict) << what << exit(FatalIOError);
+    };
+    if (h0_ <= 0) fail("h0 must be positive");
+    if (dict.found("epsilon") && (epsilon_ < 0 || epsilon_ > 1))
+    {
+        fail("epsilon must be in [0, 1] (default 1/d)");
+    }
+    if (trim_ < 0 || trim_ >= 0.5) fail("trim must be in [0, 0.5)");
+    if (hMin_ <= 0 || hMax_ < hMin_) fail("need 0 < hMin <= hMax");
+    if (interval_ < 1) fail("interval must be >= 1 (steps between adaptations)");
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::smoothingLengthModels::adaptiveDensity::meanDensity
+(
+    const scalarField& rho,
+    const meanType mean,
+    const scalar trim
+)
+{
+    // Trimmed: drop the lowest and highest trim fractions
+    std::vector<scalar> r(rho.begin(), rho.end());
+    const label n = r.size();
+    const label cut = label(trim*n);
+    if (cut > 0)
+    {
+        std::sort(r.begin(), r.end());
+    }
+    scalar sum = 0;
+    for (label i = cut; i < n - cut; ++i)
+    {
+        sum += mean == meanType::geometric ? Foam::log(r[i]) : r[i];
+    }
+    const scalar avg = sum/max(n - 2*cut, label(1));
+    return mean == meanType::geometric ? Foam::exp(avg) : avg;
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::smoothingLengthModels::adaptiveDensity::lambda
+(
+    const scalarField& rho,
+    const scalar epsilon,
+    const meanType mean,
+    const scalar trim
+)
+{
+    const scalar g = meanDensity(rho, mean, trim);
+    return pow(rho/g, -epsilon);
+}
+
+
+void Foam::smoothingLengthModels::adaptiveDensity::initialise(sphFluidState& s)
+{
+    if (epsilon_ < 0) epsilon_ = 1.0/s.nDim;
+    calls_ = 0;
+}
+
+
+bool Foam::smoothingLengthModels::adaptiveDensity::correct
+(
+    sphFluidState& s,
+    const sphKernelTable&,
+    const densityFunction& density
+)
+{
+    if (calls_++ % interval_) return false;
+
+    // Pilot density with one length for all (eq. 2.19)
+    s.h = h0_;
+    const tmp<scalarField> rhoPilot = density();
+    s.h = min(max(h0_*lambda(rhoPilot(), epsilon_, mean_, trim_), hMin_), hMax_);
+    return true;
+}
+
+
+// ************************************************************************* //

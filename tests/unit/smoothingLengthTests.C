@@ -1,0 +1,121 @@
+/*---------------------------------------------------------------------------*\
+    Smoothing-length models: adaptiveDensity's mean densities and lambda
+    against hand-computed values, h from a pilot density, intervals, clamps
+    and bad input.
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "adaptiveDensity.H"
+#include "sphKernel.H"
+#include "IStringStream.H"
+
+using namespace Foam;
+using adaptive = smoothingLengthModels::adaptiveDensity;
+
+namespace
+{
+
+dictionary dict(const char* text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+scalarField field(std::initializer_list<scalar> values)
+{
+    return scalarField(List<scalar>(values));
+}
+
+} // End anonymous namespace
+
+
+TEST(adaptiveDensity, meanDensities)
+{
+    const scalarField rho(field({1, 4, 16, 2, 8}));
+    // Geometric: exp(mean log) = (1*4*16*2*8)^(1/5) = 4; arithmetic 31/5
+    EXPECT_NEAR(adaptive::meanDensity(rho, adaptive::meanType::geometric, 0), 4, 1e-12);
+    EXPECT_NEAR(adaptive::meanDensity(rho, adaptive::meanType::arithmetic, 0), 6.2, 1e-12);
+    // Trim 0.2 of 5: drop 1 and 16 -> (2 4 8): geometric 4, arithmetic 14/3
+    EXPECT_NEAR(adaptive::meanDensity(rho, adaptive::meanType::geometric, 0.2), 4, 1e-12);
+    EXPECT_NEAR(adaptive::meanDensity(rho, adaptive::meanType::arithmetic, 0.2), 14.0/3, 1e-12);
+}
+
+
+TEST(adaptiveDensity, lambdaFormula)
+{
+    const scalarField rho(field({1, 4}));
+    // g = 2: lambda = (rho/2)^(-1/2) = sqrt(2), 1/sqrt(2)
+    const scalarField l = adaptive::lambda(rho, 0.5, adaptive::meanType::geometric, 0);
+    EXPECT_NEAR(l[0], std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(l[1], 1/std::sqrt(2.0), 1e-12);
+    // Arithmetic g = 2.5, epsilon 1: 2.5, 0.625
+    const scalarField a = adaptive::lambda(rho, 1, adaptive::meanType::arithmetic, 0);
+    EXPECT_NEAR(a[0], 2.5, 1e-12);
+    EXPECT_NEAR(a[1], 0.625, 1e-12);
+    // epsilon 0: the fixed kernel
+    const scalarField f = adaptive::lambda(rho, 0, adaptive::meanType::geometric, 0);
+    EXPECT_EQ(f[0], 1);
+    EXPECT_EQ(f[1], 1);
+}
+
+
+TEST(adaptiveDensity, hFromPilotDensityClampedEveryInterval)
+{
+    adaptive model(dict("h0 0.01; epsilon 0.5; hMax 0.012; interval 2;"));
+    sphFluidState s;
+    s.nDim = 2;
+    s.h = scalarField(3, 0.02);
+    model.initialise(s);
+    label pilots = 0;
+    scalarField hSeen;
+    // The pilot is summed with h0 for every particle
+    auto pilot = [&]()
+    {
+        ++pilots;
+        hSeen = s.h;
+        return tmp<scalarField>(new scalarField(field({1, 4, 16})));
+    };
+    const autoPtr<sphKernel> k = sphKernel::New(dict("type wendlandC2;"), 2);
+    const sphKernelTable W(*k);
+    ASSERT_TRUE(model.correct(s, W, pilot));
+    EXPECT_EQ(hSeen, scalarField(3, 0.01));
+    // g = 4: lambda = 2, 1, 0.5; h = 0.02 clamped to hMax, 0.01, 0.005
+    EXPECT_NEAR(s.h[0], 0.012, 1e-15);
+    EXPECT_NEAR(s.h[1], 0.01, 1e-15);
+    EXPECT_NEAR(s.h[2], 0.005, 1e-15);
+    // Step 2 keeps h, step 3 adapts again
+    EXPECT_FALSE(model.correct(s, W, pilot));
+    EXPECT_TRUE(model.correct(s, W, pilot));
+    EXPECT_EQ(pilots, 2);
+}
+
+
+TEST(adaptiveDensity, epsilonDefaultsToOneOverD)
+{
+    adaptive model(dict("h0 0.01;"));
+    sphFluidState s;
+    s.nDim = 3;
+    model.initialise(s);
+    EXPECT_NEAR(model.epsilon(), 1.0/3, 1e-15);
+}
+
+
+TEST(adaptiveDensity, badInput)
+{
+    for (const char* text :
+    {
+        "epsilon 0.5;",                 // no h0
+        "h0 -1;",
+        "h0 0.01; epsilon 1.5;",
+        "h0 0.01; trim 0.5;",
+        "h0 0.01; hMin 0.02; hMax 0.01;",
+        "h0 0.01; interval 0;",
+        "h0 0.01; mean harmonic;",
+    })
+    {
+        EXPECT_THROW(adaptive(dict(text)), IOerror) << text;
+    }
+}
+
+
+// ************************************************************************* //
