@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include "adaptiveDensity.H"
 #include "sphKernel.H"
+#include "sphKernelTable.H"
 #include "IStringStream.H"
 
 using namespace Foam;
@@ -119,3 +120,27 @@ TEST(adaptiveDensity, badInput)
 
 
 // ************************************************************************* //
+
+
+// Pair symmetrisation: both forms symmetric in (h_i, h_j) to the bit (so
+// pair forces stay antisymmetric), each equal to its definition
+TEST(kernelSymmetrisation, bothFormsAreSymmetric)
+{
+    const autoPtr<sphKernel> k = sphKernel::New(dict("type wendlandC2;"), 2);
+    const sphKernelTable mL(*k, sphKernelTable::symmetrisation::meanLength);
+    const sphKernelTable mK(*k, sphKernelTable::symmetrisation::meanKernel);
+    for (const scalar r : {0.0, 0.003, 0.011, 0.019})
+    {
+        const scalar hi = 0.005, hj = 0.009;
+        EXPECT_EQ(mL.W(r, hi, hj), mL.W(r, hj, hi));
+        EXPECT_EQ(mK.W(r, hi, hj), mK.W(r, hj, hi));
+        EXPECT_EQ(mL.dWdr(r, hi, hj), mL.dWdr(r, hj, hi));
+        EXPECT_EQ(mK.dWdr(r, hi, hj), mK.dWdr(r, hj, hi));
+        EXPECT_DOUBLE_EQ(mL.W(r, hi, hj), mL.W(r, 0.007));
+        EXPECT_DOUBLE_EQ(mK.W(r, hi, hj), 0.5*(mK.W(r, hi) + mK.W(r, hj)));
+        EXPECT_DOUBLE_EQ(mK.dWdr(r, hi, hj), 0.5*(mK.dWdr(r, hi) + mK.dWdr(r, hj)));
+    }
+    // Past the shorter support only the longer kernel contributes
+    EXPECT_EQ(mK.W(0.011, 0.005, 0.005), 0);
+    EXPECT_GT(mK.W(0.011, 0.005, 0.009), 0);
+}

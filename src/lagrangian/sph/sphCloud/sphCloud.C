@@ -90,7 +90,18 @@ Foam::sphCloud::sphCloud
     readState();
 
     kernel_ = sphKernel::New(dict_.subDict("kernel"), state_.nDim);
-    W_.reset(new sphKernelTable(*kernel_));
+    W_.reset
+    (
+        new sphKernelTable
+        (
+            *kernel_,
+            sphKernelTable::symmetrisationNames.getOrDefault
+            (
+                "kernelSymmetrisation", dict_,
+                sphKernelTable::symmetrisation::meanLength
+            )
+        )
+    );
     eos_ = equationOfState::New(dict_.subDict("equationOfState"));
     viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
     boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
@@ -257,9 +268,11 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
         {
             const label j = s.fluidNbr[k];
             const scalar r = mag(s.x[i] - s.x[j]);
-            const scalar hij = 0.5*(s.h[i] + s.h[j]);
-            sum += s.m[j]*W.W(r, hij);
-            if (pairGradients) gradW[k] = r > VSMALL ? W.dWdr(r, hij)/r : 0;
+            sum += s.m[j]*W.W(r, s.h[i], s.h[j]);
+            if (pairGradients)
+            {
+                gradW[k] = r > VSMALL ? W.dWdr(r, s.h[i], s.h[j])/r : 0;
+            }
         }
         rho[i] = sum;
     }

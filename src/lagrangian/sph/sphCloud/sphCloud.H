@@ -18,6 +18,8 @@ Description
     accelerations. With `density continuity;` the density is a state
     integrated with the positions in the drift instead (leapfrog on (x, rho)).
     An optional `damping` dictionary settles a scene at rest first.
+    `kernelSymmetrisation meanLength|meanKernel;` chooses how pairs with
+    different h are symmetrised (sphKernelTable.H; default meanLength).
 
 SourceFiles
     sphCloud.C

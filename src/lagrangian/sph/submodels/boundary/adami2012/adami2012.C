@@ -85,7 +85,7 @@ void Foam::boundaryModels::adami2012::correct
         {
             const label f = bFluid_[k];
             const vector r = s.xb[b] - s.x[f];
-            const scalar w = W.W(mag(r), 0.5*(s.h[f] + s.hb[b]));
+            const scalar w = W.W(mag(r), s.h[f], s.hb[b]);
             sumW += w;
             sumP += s.p[f]*w;
             sumRhoR += s.rho[f]*w*r;
@@ -107,11 +107,11 @@ void Foam::boundaryModels::adami2012::addAcceleration
     addWallSums
     (
         s, a,
-        [&](label i, label b, const vector& rib, scalar r, scalar h)
+        [&](label i, label b, const vector& rib, scalar r, scalar hi, scalar hb)
         {
             return
                -s.mb[b]*(s.p[i]/sqr(s.rho[i]) + s.pb[b]/sqr(s.rhob[b]))
-               *W.dWdr(r, h)/r*rib;
+               *W.dWdr(r, hi, hb)/r*rib;
         }
     );
 }

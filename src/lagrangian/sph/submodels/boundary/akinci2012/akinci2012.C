@@ -99,9 +99,9 @@ void Foam::boundaryModels::akinci2012::addAcceleration
     addWallSums
     (
         s, a,
-        [&](label i, label b, const vector& rib, scalar r, scalar h)
+        [&](label i, label b, const vector& rib, scalar r, scalar hi, scalar hb)
         {
-            return -s.mb[b]*s.p[i]/sqr(s.rho[i])*W.dWdr(r, h)/r*rib;
+            return -s.mb[b]*s.p[i]/sqr(s.rho[i])*W.dWdr(r, hi, hb)/r*rib;
         }
     );
 }

@@ -29,9 +29,9 @@ void Foam::boundaryModel::addDensity
     addWallSums
     (
         s, rho,
-        [&](label, label b, const vector&, scalar r, scalar h)
+        [&](label, label b, const vector&, scalar r, scalar hi, scalar hb)
         {
-            return s.mb[b]*W.W(r, h);
+            return s.mb[b]*W.W(r, hi, hb);
         }
     );
 }
@@ -47,9 +47,9 @@ void Foam::boundaryModel::addDensityRate
     addWallSums
     (
         s, drhodt,
-        [&](label i, label b, const vector& rib, scalar r, scalar h)
+        [&](label i, label b, const vector& rib, scalar r, scalar hi, scalar hb)
         {
-            return s.mb[b]*W.dWdr(r, h)/r*(s.U[i] & rib);
+            return s.mb[b]*W.dWdr(r, hi, hb)/r*(s.U[i] & rib);
         }
     );
 }

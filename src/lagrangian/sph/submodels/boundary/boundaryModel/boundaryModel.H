@@ -79,7 +79,7 @@ public:
     //- Fill s.wallNbr for the current fluid positions
     virtual void findNeighbours(sphFluidState& s) const = 0;
 
-    //- Visit the wall pairs of fluid particle i: visit(b, r_ib, |r_ib|, h_ib)
+    //- Visit the wall pairs of fluid particle i: visit(b, r_ib, |r_ib|, h_i, h_b)
     template<class Visit>
     static void forWallPairs
     (
@@ -92,11 +92,11 @@ public:
         {
             const label b = s.wallNbr[k];
             const vector rib = s.x[i] - s.xb[b];
-            visit(b, rib, mag(rib), 0.5*(s.h[i] + s.hb[b]));
+            visit(b, rib, mag(rib), s.h[i], s.hb[b]);
         }
     }
 
-    //- out[i] += sum over the wall pairs of i of pair(i, b, r_ib, |r_ib|, h_ib),
+    //- out[i] += sum over the wall pairs of i of pair(i, b, r_ib, |r_ib|, h_i, h_b),
     //  in parallel over the fluid particles: every wall sum is one of these
     template<class Type, class Pair>
     static void addWallSums
@@ -114,9 +114,9 @@ public:
             forWallPairs
             (
                 s, i,
-                [&](label b, const vector& rib, scalar r, scalar h)
+                [&](label b, const vector& rib, scalar r, scalar hi, scalar hb)
                 {
-                    if (r > VSMALL) sum += pair(i, b, rib, r, h);
+                    if (r > VSMALL) sum += pair(i, b, rib, r, hi, hb);
                 }
             );
             out[i] += sum;

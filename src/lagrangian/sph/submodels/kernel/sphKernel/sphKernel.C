@@ -1,4 +1,12 @@
 #include "sphKernel.H"
+#include "sphKernelTable.H"
+
+const Foam::Enum<Foam::sphKernelTable::symmetrisation>
+Foam::sphKernelTable::symmetrisationNames
+({
+    { symmetrisation::meanLength, "meanLength" },
+    { symmetrisation::meanKernel, "meanKernel" },
+});
 
 namespace Foam
 {

@@ -9,6 +9,11 @@ Description
     the peak with the default 2048 intervals. Pairs see the same table entry
     from both sides, so pair forces stay exactly antisymmetric.
 
+    A pair of lengths h_i, h_j is symmetrised one of two ways (the cloud's
+    `kernelSymmetrisation`): meanLength, W(r, (h_i + h_j)/2) (seed eq.
+    2.22, the default), or meanKernel, (W(r, h_i) + W(r, h_j))/2 (eq. 2.23).
+    Both are symmetric in i and j, which keeps momentum exact.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef sphKernelTable_H
@@ -16,13 +21,22 @@ Description
 
 #include "sphKernel.H"
 #include "scalarList.H"
+#include "Enum.H"
 
 namespace Foam
 {
 
 class sphKernelTable
 {
+public:
+
+    enum class symmetrisation { meanLength, meanKernel };
+    static const Enum<symmetrisation> symmetrisationNames;
+
+private:
+
     label nDim_;
+    symmetrisation pair_;
     scalar dq_, invDq_;
     scalarList W_, dWdr_, lapW_;
 
@@ -43,9 +57,15 @@ public:
 
     static constexpr scalar kappa = sphKernel::kappa;
 
-    explicit sphKernelTable(const sphKernel& k, const label n = 2048)
+    explicit sphKernelTable
+    (
+        const sphKernel& k,
+        const symmetrisation pair = symmetrisation::meanLength,
+        const label n = 2048
+    )
     :
         nDim_(k.nDim()),
+        pair_(pair),
         dq_(kappa/n),
         invDq_(n/kappa),
         W_(n + 2, Zero),
@@ -81,6 +101,26 @@ public:
     {
         const scalar q = r/h;
         return q < kappa ? lookup(lapW_, q)*invHd(h)/(h*h) : 0;
+    }
+
+    symmetrisation pairForm() const { return pair_; }
+
+    //- W of the pair (i, j), symmetrised as chosen
+    inline scalar W(const scalar r, const scalar hi, const scalar hj) const
+    {
+        return
+            pair_ == symmetrisation::meanLength
+          ? W(r, 0.5*(hi + hj))
+          : 0.5*(W(r, hi) + W(r, hj));
+    }
+
+    //- dW/dr of the pair (i, j), symmetrised as chosen
+    inline scalar dWdr(const scalar r, const scalar hi, const scalar hj) const
+    {
+        return
+            pair_ == symmetrisation::meanLength
+          ? dWdr(r, 0.5*(hi + hj))
+          : 0.5*(dWdr(r, hi) + dWdr(r, hj));
     }
 };
 
