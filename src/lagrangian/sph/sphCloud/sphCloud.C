@@ -380,9 +380,9 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::sphCloud::computeAccelerations()
+void Foam::sphCloud::estimateDensity(const bool fresh)
 {
-    updateNeighbours();
+    updateNeighbours(fresh);
     if
     (
         smoothingLength_->correct
@@ -395,6 +395,12 @@ void Foam::sphCloud::computeAccelerations()
         updateNeighbours(true);
     }
     computeDensity();
+}
+
+
+void Foam::sphCloud::computeAccelerations()
+{
+    estimateDensity();
     eos_->correct(state_.rho, state_.p);
     if (boundary_->active())
     {

@@ -188,6 +188,10 @@ public:
         //- Position update x += dt v with wall reflection
         void drift(const scalar dt);
 
+        //- Neighbours, smoothing lengths and density at the current
+        //  positions (fresh: lists rebuilt even if still valid)
+        void estimateDensity(const bool fresh = false);
+
         //- Neighbours, h, density, pressure and accelerations
         void computeAccelerations();
 

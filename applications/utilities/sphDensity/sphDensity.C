@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphDensity
+
+Description
+    The SPH density estimate of a cloud as it stands, for static accuracy
+    studies: builds the cloud (smoothing-length model included, so adaptive
+    models adapt), times `repeats` full evaluations (neighbour lists,
+    smoothing lengths, density) and writes the cloud's rho and h back to
+    the start time. Gravity is ignored.
+
+Usage
+    sphDensity [-cloud name] [-repeats N]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "sphCloud.H"
+#include "clockValue.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote("SPH density estimate of a cloud, timed, written back");
+    argList::addOption("cloud", "name", "cloud name (default: sph)");
+    argList::addOption("repeats", "N", "timed evaluations (default 5)");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const word cloudName(args.getOrDefault<word>("cloud", "sph"));
+    const label repeats = args.getOrDefault<label>("repeats", 5);
+    if (repeats < 1)
+    {
+        FatalErrorInFunction
+            << "-repeats must be >= 1, not " << repeats << exit(FatalError);
+    }
+
+    sphCloud cloud(cloudName, mesh, Zero);
+
+    // The cheapest of the repeats: this machine's timings vary run to run
+    scalar best = VGREAT;
+    for (label r = 0; r < repeats; ++r)
+    {
+        const clockValue start(true);
+        cloud.estimateDensity(true);
+        best = min(best, scalar(start.elapsed()));
+    }
+    const scalarField& h = cloud.state().h;
+    Info<< "Density estimate of " << cloud.state().size() << " particles: "
+        << best << " s (fastest of " << repeats << "), h in ["
+        << min(h) << ", " << max(h) << "]" << nl;
+
+    cloud.storeParticles();
+    cloud.write();
+
+    Info<< "End\n" << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //
