@@ -53,8 +53,9 @@ public:
         neighbourList wallNbr;
         scalar listKappa = 0;
 
-        //- Positions when the lists were built (empty: build them)
+        //- Positions and h when the lists were built (empty: build them)
         pointField xListed;
+        scalarField hListed;
 
         //- Per fluid pair k: (dW/dr)/r at h_ij, so grad W_ij = gradW[k] r_ij.
         //  Filled with the density sum, so the force loops of every model
@@ -97,6 +98,7 @@ public:
         reorder(x); reorder(U); reorder(a); reorder(rho);
         reorder(p); reorder(h); reorder(m); reorder(id);
         xListed.clear();
+        hListed.clear();
     }
 
     //- Total fluid mass

@@ -62,7 +62,8 @@ Foam::sphCloud::sphCloud
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
-    nListBuilds_(0)
+    nListBuilds_(0),
+    hListedMin_(0)
 {
     if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
     {
@@ -218,17 +219,24 @@ void Foam::sphCloud::updateNeighbours(const bool force)
     sphFluidState& s = state_;
     const label n = s.size();
     const scalar hMax = max(s.h);
-    if (!force && s.xListed.size() == n)
+    if (!force && s.xListed.size() == n && s.hListed.size() == n)
     {
-        // A pair now inside the support was within support + 2 max|dx|
-        // when listed: still complete while 2 max|dx| <= skin support
-        scalar move2 = 0;
-        #pragma omp parallel for schedule(static) reduction(max:move2)
+        // A pair listed within (1 + skin) kappa h_ij0 is still complete
+        // while 2 max|dx| + kappa max(h - h0) <= skin kappa min(h0): the
+        // pair moved at most 2 max|dx| closer and its support grew at most
+        // kappa max(h - h0). Shorter h only shrinks the supports.
+        scalar move2 = 0, grow = 0;
+        #pragma omp parallel for schedule(static) reduction(max:move2, grow)
         for (label i = 0; i < n; ++i)
         {
             move2 = max(move2, magSqr(s.x[i] - s.xListed[i]));
+            grow = max(grow, s.h[i] - s.hListed[i]);
         }
-        if (4*move2 <= sqr(neighbourSkin_*sphKernel::kappa*hMax)) return;
+        const scalar kappa = sphKernel::kappa;
+        if (2*Foam::sqrt(move2) + kappa*grow <= neighbourSkin_*kappa*hListedMin_)
+        {
+            return;
+        }
     }
 
     const scalar reach = s.listKappa*hMax;
@@ -243,6 +251,9 @@ void Foam::sphCloud::updateNeighbours(const bool force)
         boundary_->findNeighbours(s);
     }
     s.xListed = s.x;
+    s.hListed = s.h;
+    hListedMin_ = min(s.h);
+    if (boundary_->active() && s.hb.size()) hListedMin_ = min(hListedMin_, min(s.hb));
     ++nListBuilds_;
 }
 
@@ -294,7 +305,7 @@ void Foam::sphCloud::computeDensity()
 
 Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity()
 {
-    updateNeighbours(true);
+    updateNeighbours();
     return densitySum(false, true);
 }
 
@@ -391,8 +402,8 @@ void Foam::sphCloud::estimateDensity(const bool fresh)
         )
     )
     {
-        // New h: the lists' reach changed with it
-        updateNeighbours(true);
+        // New h: the lists stay if their skin covers its growth
+        updateNeighbours();
     }
     computeDensity();
 }

@@ -93,8 +93,8 @@ private:
     densityForm density_;
 
     //- Verlet skin: the neighbour lists reach (1 + skin) times the kernel
-    //  support and are rebuilt only when some particle has moved half the
-    //  skin. `neighbourSkin 0.1;` (default; 0 rebuilds every step)
+    //  support and are rebuilt only when motion and growth of h could have
+    //  used the skin up. `neighbourSkin 0.1;` (default; 0 rebuilds every step)
     const scalar neighbourSkin_;
     bool eulerianOutput_;
 
@@ -110,6 +110,9 @@ private:
 
     //- Times the neighbour lists were built
     label nListBuilds_;
+
+    //- Shortest h (fluid or wall) when the lists were built
+    scalar hListedMin_;
 
     // Private member functions
 
