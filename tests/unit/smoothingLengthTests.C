@@ -70,7 +70,7 @@ TEST(adaptiveDensity, hFromPilotDensityClampedEveryInterval)
     label pilots = 0;
     scalarField hSeen;
     // The pilot is summed with h0 for every particle
-    auto pilot = [&]()
+    auto pilot = [&](const smoothingLengthModel::selector&)
     {
         ++pilots;
         hSeen = s.h;
@@ -143,4 +143,35 @@ TEST(kernelSymmetrisation, bothFormsAreSymmetric)
     // Past the shorter support only the longer kernel contributes
     EXPECT_EQ(mK.W(0.011, 0.005, 0.005), 0);
     EXPECT_GT(mK.W(0.011, 0.005, 0.009), 0);
+}
+
+
+// The gate: only particles below gate x mean density adapt (and get the
+// pilot sum); the rest keep h0
+TEST(adaptiveDensity, gateAdaptsOnlyTheSparse)
+{
+    adaptive model(dict("h0 0.01; epsilon 0.5; gate 0.5;"));
+    sphFluidState s;
+    s.nDim = 2;
+    s.rho = field({1, 4, 16});
+    s.h = scalarField(3, 0.03);
+    model.initialise(s);
+    const autoPtr<sphKernel> k = sphKernel::New(dict("type wendlandC2;"), 2);
+    const sphKernelTable W(*k);
+    List<bool> asked(3, false);
+    auto pilot = [&](const smoothingLengthModel::selector& select)
+    {
+        EXPECT_TRUE(bool(select));
+        forAll(asked, i) asked[i] = select(i);
+        return tmp<scalarField>(new scalarField(field({1, 0, 0})));
+    };
+    ASSERT_TRUE(model.correct(s, W, pilot));
+    // Mean of the current densities g = 4: only rho 1 < 0.5 g is sparse
+    EXPECT_TRUE(asked[0]);
+    EXPECT_FALSE(asked[1]);
+    EXPECT_FALSE(asked[2]);
+    // h = h0 (1/4)^(-1/2) = 2 h0 there, h0 elsewhere
+    EXPECT_NEAR(s.h[0], 0.02, 1e-15);
+    EXPECT_EQ(s.h[1], 0.01);
+    EXPECT_EQ(s.h[2], 0.01);
 }

@@ -261,19 +261,21 @@ void Foam::sphCloud::updateNeighbours(const bool force)
 Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
 (
     const bool pairGradients,
-    const bool walls
+    const bool walls,
+    const labelList* only
 )
 {
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
-    const label n = s.size();
+    const label n = only ? only->size() : s.size();
     if (pairGradients) state_.gradW.setSize(s.fluidNbr.nPairs());
     DynamicList<scalar>& gradW = state_.gradW;
-    tmp<scalarField> trho(new scalarField(n));
+    tmp<scalarField> trho(new scalarField(s.size(), Zero));
     scalarField& rho = trho.ref();
     #pragma omp parallel for schedule(dynamic, 256)
-    for (label i = 0; i < n; ++i)
+    for (label ii = 0; ii < n; ++ii)
     {
+        const label i = only ? (*only)[ii] : ii;
         scalar sum = s.m[i]*W.W(0, s.h[i]);
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
@@ -303,10 +305,20 @@ void Foam::sphCloud::computeDensity()
 }
 
 
-Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity()
+Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity
+(
+    const std::function<bool(label)>& select
+)
 {
     updateNeighbours();
-    return densitySum(false, true);
+    if (!select) return densitySum(false, true);
+    DynamicList<label> chosen;
+    for (label i = 0; i < state_.size(); ++i)
+    {
+        if (select(i)) chosen.append(i);
+    }
+    const labelList only(std::move(chosen));
+    return densitySum(false, true, &only);
 }
 
 
@@ -398,7 +410,11 @@ void Foam::sphCloud::estimateDensity(const bool fresh)
     (
         smoothingLength_->correct
         (
-            state_, *W_, [this]() { return summationDensity(); }
+            state_, *W_,
+            [this](const smoothingLengthModel::selector& select)
+            {
+                return summationDensity(select);
+            }
         )
     )
     {

@@ -128,14 +128,22 @@ private:
 
         //- Sum_j m_j W_ij (+ walls) into a new field; with pairGradients
         //  also the per-pair (dW/dr)/r the force loops reuse
-        tmp<scalarField> densitySum(const bool pairGradients, const bool walls);
+        tmp<scalarField> densitySum
+        (
+            const bool pairGradients,
+            const bool walls,
+            const labelList* only = nullptr
+        );
 
         //- Pair kernel gradients and, for summation, the density
         void computeDensity();
 
-        //- Summation density at the current h into a new field (lists
-        //  rebuilt for that h; the state's density untouched)
-        tmp<scalarField> summationDensity();
+        //- Summation density at the current h into a new field, at the
+        //  listed particles only (nullptr: all); the state's untouched
+        tmp<scalarField> summationDensity
+        (
+            const std::function<bool(label)>& select = nullptr
+        );
 
         //- Continuity: rho += dt sum_j m_j v_ij . grad W_ij (+ walls)
         void integrateDensity(const scalar dt);

@@ -36,6 +36,7 @@ Foam::smoothingLengthModels::adaptiveDensity::adaptiveDensity
     hMin_(dict.getOrDefault<scalar>("hMin", 0.25*h0_)),
     hMax_(dict.getOrDefault<scalar>("hMax", 4*h0_)),
     interval_(dict.getOrDefault<label>("interval", 1)),
+    gate_(dict.getOrDefault<scalar>("gate", 0)),
     calls_(0)
 {
     auto fail = [&](const char* what)
@@ -50,6 +51,7 @@ Foam::smoothingLengthModels::adaptiveDensity::adaptiveDensity
     if (trim_ < 0 || trim_ >= 0.5) fail("trim must be in [0, 0.5)");
     if (hMin_ <= 0 || hMax_ < hMin_) fail("need 0 < hMin <= hMax");
     if (interval_ < 1) fail("interval must be >= 1 (steps between adaptations)");
+    if (gate_ < 0) fail("gate must be >= 0 (0: adapt everywhere)");
 }
 
 
@@ -110,9 +112,29 @@ bool Foam::smoothingLengthModels::adaptiveDensity::correct
 {
     if (calls_++ % interval_) return false;
 
+    if (gate_ > 0 && min(s.rho) > 0)
+    {
+        // Only where the density is below gate times the mean: the bulk
+        // keeps h0 and costs no pilot sum
+        const scalar g = meanDensity(s.rho, mean_, trim_);
+        const scalar rhoGate = gate_*g;
+        const selector sparse = [&s, rhoGate](label i) { return s.rho[i] < rhoGate; };
+        s.h = h0_;
+        const tmp<scalarField> trho = density(sparse);
+        const scalarField& rhoPilot = trho();
+        forAll(s.h, i)
+        {
+            if (sparse(i))
+            {
+                s.h[i] = min(max(h0_*Foam::pow(rhoPilot[i]/g, -epsilon_), hMin_), hMax_);
+            }
+        }
+        return true;
+    }
+
     // Pilot density with one length for all (eq. 2.19)
     s.h = h0_;
-    const tmp<scalarField> rhoPilot = density();
+    const tmp<scalarField> rhoPilot = density(selector());
     s.h = min(max(h0_*lambda(rhoPilot(), epsilon_, mean_, trim_), hMin_), hMax_);
     return true;
 }

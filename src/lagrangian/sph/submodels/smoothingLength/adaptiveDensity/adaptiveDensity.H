@@ -25,7 +25,14 @@ Description
             hMin      0.00095;    // default h0/4
             hMax      0.0076;     // default 4 h0
             interval  1;          // adapt every N steps
+            gate      0;          // > 0: adapt only where needed (below)
         }
+
+    Adapting only where it is needed (the seed's future work): with
+    `gate g`, particles whose current density is at least g times the mean
+    (the bulk, away from free surfaces and sparse regions) keep h0 and get
+    no pilot sum; the pilot is summed for the others only, and the mean of
+    eq. 2.21 is taken over the current densities of all. Default 0: off.
 
 SourceFiles
     adaptiveDensity.C
@@ -61,6 +68,7 @@ private:
     const scalar trim_;
     scalar hMin_, hMax_;
     const label interval_;
+    const scalar gate_;
     label calls_;
 
 public:

@@ -22,6 +22,7 @@ SourceFiles
 #include "sphFluidState.H"
 #include "sphKernelTable.H"
 #include "tmp.H"
+#include "labelList.H"
 #include <functional>
 
 namespace Foam
@@ -52,8 +53,12 @@ public:
     virtual void initialise(sphFluidState& s) = 0;
 
     //- Summation density at the particles' current h, walls included,
-    //  leaving the cloud's own density alone: an adaptive model's pilot
-    using densityFunction = std::function<tmp<scalarField>()>;
+    //  leaving the cloud's own density alone: an adaptive model's pilot.
+    //  Only where select(i) holds (an empty select: everywhere; others
+    //  hold 0). The cloud may re-sort the particles first, so select is
+    //  asked after that, of the state as it then is.
+    using selector = std::function<bool(label)>;
+    using densityFunction = std::function<tmp<scalarField>(const selector&)>;
 
     //- Update h for the current positions; false if h did not change
     virtual bool correct
