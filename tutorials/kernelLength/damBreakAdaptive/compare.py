@@ -1,0 +1,67 @@
+"""Dam break with each smoothing-length model: front accuracy, cost, and
+the surge's thin tip. Usage: compare.py CASES_DIR (cases/<model>)."""
+import csv
+import os
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.environ['SPH_PROJECT_DIR']
+sys.path.insert(0, os.path.join(root, 'tutorials', 'damBreak', 'scripts'))
+sys.path.insert(0, os.path.join(root, 'etc', 'python'))
+import compareFronts as cf  # noqa: E402
+from foamio import time_dirs, read_positions, read_cloud_field  # noqa: E402
+
+cases = sys.argv[1]
+eT, eZ = cf.read_experiment()[cf.PRIMARY]
+L, tmax = cf.TANKS['tank4a']
+rows = []
+for model in ('fixed', 'adaptive', 'gated'):
+    case = os.path.join(cases, model)
+    T, Z = cf.read_front(case)
+    raw, aligned, _ = cf.rms_errors(T, Z, eT, eZ, L - 0.1, tmax)
+    # The thin tip: particles within a/4 of the front, at each write
+    tip = []
+    for t, d in time_dirs(case):
+        f = os.path.join(d, 'lagrangian', 'sph')
+        if not os.path.exists(os.path.join(f, 'positions')):
+            continue
+        x = read_positions(os.path.join(f, 'positions'))
+        h = read_cloud_field(os.path.join(f, 'h'))
+        front = np.interp(t*np.sqrt(2*cf.G/cf.A), T, Z)*cf.A
+        inTip = x[:, 0] > front - cf.A/4
+        tip.append((t, int(inTip.sum()), float(h[inTip].mean()) if inTip.any() else np.nan))
+    tip = np.array(tip)
+    rows.append(dict(model=model, wall_s=cf.wall_time(case), raw_rms=raw, aligned_rms=aligned,
+                     tip_particles=int(np.median(tip[tip[:, 0] > 0.05, 1])),
+                     tip_h=float(np.nanmedian(tip[tip[:, 0] > 0.05, 2])), tip=tip))
+
+with open('results.csv', 'w', newline='') as f:
+    w = csv.writer(f)
+    cols = ['model', 'wall_s', 'raw_rms', 'aligned_rms', 'tip_particles', 'tip_h']
+    w.writerow(cols)
+    for r in rows:
+        w.writerow([r[c] if isinstance(r[c], str) else f'{r[c]:.5g}' for c in cols])
+print(f"{'model':>9} {'wall s':>8} {'raw RMS':>8} {'aligned':>8} {'tip particles':>14} {'tip mean h':>11}")
+for r in rows:
+    print(f"{r['model']:>9} {r['wall_s']:8.1f} {r['raw_rms']:8.3f} {r['aligned_rms']:8.3f} "
+          f"{r['tip_particles']:14d} {r['tip_h']:11.5f}")
+
+fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+for r in rows:
+    axes[0].plot(r['tip'][:, 0], r['tip'][:, 1], 'o-', ms=3, label=r['model'])
+    axes[1].plot(r['tip'][:, 0], r['tip'][:, 2]*1000, 'o-', ms=3, label=r['model'])
+axes[0].set_ylabel("particles within a/4 of the front")
+axes[1].set_ylabel('their mean h [mm]')
+for ax in axes:
+    ax.set_xlabel('t [s]')
+    ax.grid(alpha=0.3)
+    ax.legend()
+fig.suptitle('Dam break: the surge tip under each smoothing-length model')
+fig.tight_layout()
+fig.savefig('tip.png', dpi=110)
+print('Wrote results.csv and tip.png')
