@@ -416,3 +416,26 @@ TEST_F(skeletonShapes, badInputErrors)
 
 
 // ************************************************************************* //
+
+
+// The contour weight scales a kernel radius to the mean distance to the
+// contour: on a sphere's mid-slab circle of radius r, w_c R = r for any R
+TEST_F(skeletonShapes, contourWeightFitsTheCircle)
+{
+    const skeleton s = reeb("sphere0.05", 8);
+    for (label i = 1; i < s.size() - 1; ++i)
+    {
+        const skeleton::node& n = s.nodes()[i];
+        const scalar r = s.contourLength(i)/(2*pi);
+        for (const scalar R : {0.1, 0.5, 2.0})
+        {
+            const scalar w = s.contourWeight(i, R);
+            EXPECT_NEAR(w*R, r, 0.01*r) << "node " << i << " at z " << n.position.z();
+            // Contour outside the kernel circle: grow; inside: shrink
+            EXPECT_EQ(w > 1, R < r);
+        }
+    }
+    // A node without contours leaves the radius alone
+    const skeleton path = extract("type pathLine; points ((0 0 0) (1 0 0));");
+    EXPECT_EQ(path.contourWeight(0, 0.3), 1);
+}

@@ -1,5 +1,6 @@
 #include "skeleton.H"
 #include "targetSurface.H"
+#include "mathematicalConstants.H"
 
 const Foam::Enum<Foam::skeleton::nodeType> Foam::skeleton::nodeTypeNames
 ({
@@ -154,6 +155,36 @@ Foam::scalar Foam::skeleton::contourDistance
         }
     }
     return best;
+}
+
+
+Foam::scalar Foam::skeleton::contourWeight
+(
+    const label nodei,
+    const scalar kernelRadius,
+    const label nDirs
+) const
+{
+    // In-plane axes normal to the height direction
+    const vector& n = direction_;
+    const vector seed = mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
+    const vector e1 = normalised(seed - (seed & n)*n);
+    const vector e2 = n ^ e1;
+    const point& p = nodes_[nodei].position;
+
+    scalar sum = 0;
+    label hits = 0;
+    for (label k = 0; k < nDirs; ++k)
+    {
+        const scalar a = constant::mathematical::twoPi*k/nDirs;
+        const scalar rho = contourDistance(nodei, p, std::cos(a)*e1 + std::sin(a)*e2);
+        if (rho < VGREAT)
+        {
+            sum += rho - kernelRadius;
+            ++hits;
+        }
+    }
+    return hits ? 1 + sum/hits/kernelRadius : 1;
 }
 
 

@@ -110,6 +110,21 @@ public:
         //  when the ray meets none (or the node has no contour)
         scalar contourDistance(const label nodei, const point& p, const vector& dir) const;
 
+        //- The seed's contour weight (eq. 4.2; its exact form is lost in the
+        //  OCR, so ours): with kernel radius R = kappa h at node i's
+        //  position and rho_k the distance to its contour along nDirs
+        //  directions evenly round it in the contour plane,
+        //      d_k = rho_k - R  (> 0: contour outside the kernel circle),
+        //      w_c = 1 + mean(d_k)/R,
+        //  so w_c R = mean(rho_k): the kernel radius that fits the contour.
+        //  Directions that meet no contour are left out; 1 if none does.
+        scalar contourWeight
+        (
+            const label nodei,
+            const scalar kernelRadius,
+            const label nDirs = 16
+        ) const;
+
         //- Distance to the target surface, negative inside (see Description)
         scalar signedDistance(const point& p) const;
 
