@@ -31,6 +31,7 @@ Usage
 
 using namespace Foam;
 
+//- One line per skeleton; readSeconds < 0: not timed apart (key frames)
 void report(const word& name, const skeleton& s, const scalar readSeconds, const scalar seconds)
 {
     Info<< "    " << name << " (" << s.model() << "): "
@@ -39,7 +40,12 @@ void report(const word& name, const skeleton& s, const scalar readSeconds, const
         << s.count(skeleton::nodeType::end) << " end, "
         << s.count(skeleton::nodeType::split) << " split, "
         << s.count(skeleton::nodeType::merge) << " merge; "
-        << seconds << " s (reading the surface " << readSeconds << " s)" << endl;
+        << seconds << " s";
+    if (readSeconds >= 0)
+    {
+        Info<< " (reading the surface " << readSeconds << " s)";
+    }
+    Info<< endl;
 }
 
 
@@ -86,8 +92,8 @@ int main(int argc, char *argv[])
             const scalar seconds = clock.timeIncrement();
             for (label i = 0; i < seq.size(); ++i)
             {
-                // Reading and extraction are not split for key frames
-                report(name + " frame " + Foam::name(i), seq.frame(i), 0, seconds/seq.size());
+                // Each frame's share of reading and extracting them all
+                report(name + " frame " + Foam::name(i), seq.frame(i), -1, seconds/seq.size());
                 for (const fileName& f : skeletonVtkWriter::write(seq.frame(i), outDir/Time::timeName(seq.time(i))/name))
                 {
                     Info<< "        wrote " << f << endl;

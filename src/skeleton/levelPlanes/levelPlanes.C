@@ -14,6 +14,14 @@ Foam::vector Foam::levelPlanes::readDirection(const dictionary& dict)
 }
 
 
+Foam::vector Foam::levelPlanes::perpendicular(const vector& d)
+{
+    // Any unit vector not parallel to d seeds it
+    const vector seed = mag(d.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
+    return normalised(seed - (seed & d)*d);
+}
+
+
 Foam::label Foam::levelPlanes::readLevels
 (
     const dictionary& dict,
@@ -42,10 +50,7 @@ Foam::levelPlanes::levelPlanes(const dictionary& dict, const label defaultLevels
     dz_(1),
     shift_(0)
 {
-    // Any unit vector not parallel to d seeds the in-plane axes
-    const vector seed = mag(d_.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
-    e1_ = seed - (seed & d_)*d_;
-    e1_ /= mag(e1_);
+    e1_ = perpendicular(d_);
     e2_ = d_ ^ e1_;
 }
 

@@ -40,6 +40,9 @@ public:
     void setRange(const scalar zMin, const scalar zMax);
 
     static vector readDirection(const dictionary& dict);
+
+    //- A unit vector normal to the unit vector d
+    static vector perpendicular(const vector& d);
     static label readLevels(const dictionary& dict, const label defaultLevels = -1);
 
     const vector& direction() const { return d_; }

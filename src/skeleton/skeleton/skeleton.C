@@ -1,5 +1,6 @@
 #include "skeleton.H"
 #include "targetSurface.H"
+#include "levelPlanes.H"
 #include "mathematicalConstants.H"
 
 const Foam::Enum<Foam::skeleton::nodeType> Foam::skeleton::nodeTypeNames
@@ -167,8 +168,7 @@ Foam::scalar Foam::skeleton::contourWeight
 {
     // In-plane axes normal to the height direction
     const vector& n = direction_;
-    const vector seed = mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
-    const vector e1 = normalised(seed - (seed & n)*n);
+    const vector e1 = levelPlanes::perpendicular(n);
     const vector e2 = n ^ e1;
     const point& p = nodes_[nodei].position;
 

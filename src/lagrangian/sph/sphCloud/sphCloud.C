@@ -62,8 +62,7 @@ Foam::sphCloud::sphCloud
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
-    nListBuilds_(0),
-    hListedMin_(0)
+    nListBuilds_(0)
 {
     if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
     {
@@ -105,6 +104,7 @@ Foam::sphCloud::sphCloud
     );
     eos_ = equationOfState::New(dict_.subDict("equationOfState"));
     viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
+    for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
     boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
     smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
     integrator_ = sphIntegrator::New(dict_.subDict("integrator"));
@@ -226,14 +226,16 @@ void Foam::sphCloud::updateNeighbours(const bool force)
         // pair moved at most 2 max|dx| closer and its support grew at most
         // kappa max(h - h0). Shorter h only shrinks the supports.
         scalar move2 = 0, grow = 0;
-        #pragma omp parallel for schedule(static) reduction(max:move2, grow)
+        scalar h0 = s.hb.size() ? min(s.hb) : VGREAT;
+        #pragma omp parallel for schedule(static) reduction(max:move2, grow) reduction(min:h0)
         for (label i = 0; i < n; ++i)
         {
             move2 = max(move2, magSqr(s.x[i] - s.xListed[i]));
             grow = max(grow, s.h[i] - s.hListed[i]);
+            h0 = min(h0, s.hListed[i]);
         }
         const scalar kappa = sphKernel::kappa;
-        if (2*Foam::sqrt(move2) + kappa*grow <= neighbourSkin_*kappa*hListedMin_)
+        if (2*Foam::sqrt(move2) + kappa*grow <= neighbourSkin_*kappa*h0)
         {
             return;
         }
@@ -252,8 +254,6 @@ void Foam::sphCloud::updateNeighbours(const bool force)
     }
     s.xListed = s.x;
     s.hListed = s.h;
-    hListedMin_ = min(s.h);
-    if (boundary_->active() && s.hb.size()) hListedMin_ = min(hListedMin_, min(s.hb));
     ++nListBuilds_;
 }
 
@@ -262,20 +262,20 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
 (
     const bool pairGradients,
     const bool walls,
-    const labelList* only
+    const std::function<bool(label)>& select
 )
 {
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
-    const label n = only ? only->size() : s.size();
+    const label n = s.size();
     if (pairGradients) state_.gradW.setSize(s.fluidNbr.nPairs());
     DynamicList<scalar>& gradW = state_.gradW;
     tmp<scalarField> trho(new scalarField(s.size(), Zero));
     scalarField& rho = trho.ref();
     #pragma omp parallel for schedule(dynamic, 256)
-    for (label ii = 0; ii < n; ++ii)
+    for (label i = 0; i < n; ++i)
     {
-        const label i = only ? (*only)[ii] : ii;
+        if (select && !select(i)) continue;
         scalar sum = s.m[i]*W.W(0, s.h[i]);
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
@@ -311,14 +311,7 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity
 )
 {
     updateNeighbours();
-    if (!select) return densitySum(false, true);
-    DynamicList<label> chosen;
-    for (label i = 0; i < state_.size(); ++i)
-    {
-        if (select(i)) chosen.append(i);
-    }
-    const labelList only(std::move(chosen));
-    return densitySum(false, true, &only);
+    return densitySum(false, true, select);
 }
 
 
@@ -435,15 +428,13 @@ void Foam::sphCloud::computeAccelerations()
     }
 
     state_.a = g_;
-    viscousCoeffs v;
-    for (const viscosityModel& model : viscosity_) model.addCoeffs(v);
     switch (pressureGradient_)
     {
         case pressureGradientForm::monaghan:
-            addPairAccelerations<pressureGradientForm::monaghan>(v);
+            addPairAccelerations<pressureGradientForm::monaghan>(viscous_);
             break;
         case pressureGradientForm::mueller2003:
-            addPairAccelerations<pressureGradientForm::mueller2003>(v);
+            addPairAccelerations<pressureGradientForm::mueller2003>(viscous_);
             break;
     }
     if (boundary_->active())
@@ -459,9 +450,7 @@ void Foam::sphCloud::computeAccelerations()
 
 Foam::scalar Foam::sphCloud::maxDeltaT() const
 {
-    scalar nu = 0;
-    for (const viscosityModel& v : viscosity_) nu += v.nu();
-    return integrator_->maxDeltaT(state_, eos_->c0(), nu);
+    return integrator_->maxDeltaT(state_, eos_->c0(), viscous_.nu);
 }
 
 

@@ -80,6 +80,9 @@ private:
     autoPtr<sphKernelTable> W_;
     autoPtr<equationOfState> eos_;
     PtrList<viscosityModel> viscosity_;
+
+    //- The selected viscosity models' summed coefficients (constant)
+    viscousCoeffs viscous_;
     autoPtr<boundaryModel> boundary_;
     autoPtr<smoothingLengthModel> smoothingLength_;
     autoPtr<sphIntegrator> integrator_;
@@ -111,9 +114,6 @@ private:
     //- Times the neighbour lists were built
     label nListBuilds_;
 
-    //- Shortest h (fluid or wall) when the lists were built
-    scalar hListedMin_;
-
     // Private member functions
 
         //- Fill the arrays from the particles read
@@ -126,13 +126,14 @@ private:
         //  particle has moved half the skin since they were built
         void updateNeighbours(const bool force = false);
 
-        //- Sum_j m_j W_ij (+ walls) into a new field; with pairGradients
-        //  also the per-pair (dW/dr)/r the force loops reuse
+        //- Sum_j m_j W_ij (+ walls) into a new field, where select(i)
+        //  holds (empty: everywhere; elsewhere 0); with pairGradients also
+        //  the per-pair (dW/dr)/r the force loops reuse
         tmp<scalarField> densitySum
         (
             const bool pairGradients,
             const bool walls,
-            const labelList* only = nullptr
+            const std::function<bool(label)>& select = nullptr
         );
 
         //- Pair kernel gradients and, for summation, the density

@@ -21,7 +21,6 @@ Foam::skeletonModels::levelCentroids::levelCentroids
 :
     skeletonModel(dict, surfaceDir)
 {
-    levelPlanes check(dict);   // bad levels/direction fail before reading
     readSurface();
 }
 

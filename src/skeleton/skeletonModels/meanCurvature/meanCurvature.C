@@ -25,8 +25,7 @@ Foam::skeletonModels::meanCurvature::meanCurvature
 :
     skeletonModel(dict, surfaceDir)
 {
-    levelPlanes check(dict, 16);   // bad levels/direction fail before reading
-    readSurface();
+    readSurface(16);
 }
 
 

@@ -97,7 +97,6 @@ Foam::skeletonModels::reebGraph::reebGraph
 :
     skeletonModel(dict, surfaceDir)
 {
-    levelPlanes check(dict);   // bad levels/direction fail before reading
     readSurface();
 }
 

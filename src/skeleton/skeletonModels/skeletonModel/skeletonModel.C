@@ -30,8 +30,9 @@ Foam::skeletonModel::skeletonModel
 {}
 
 
-void Foam::skeletonModel::readSurface()
+void Foam::skeletonModel::readSurface(const label defaultLevels)
 {
+    levelPlanes check(dict_, defaultLevels);
     fileName name(dict_.get<fileName>("surface"));
     name.expand();
     const fileName file = name.isAbsolute() ? name : surfaceDir_/name;

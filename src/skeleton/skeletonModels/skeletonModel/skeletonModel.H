@@ -39,8 +39,10 @@ protected:
     //  so that extract() times the algorithm alone
     std::shared_ptr<const targetSurface> surface_;
 
-    //- Read the target named by `surface` under surfaceDir into surface_
-    void readSurface();
+    //- Check the level settings (levels, direction), then read the target
+    //  named by `surface` under surfaceDir into surface_: a bad setting
+    //  fails before a large surface is read
+    void readSurface(const label defaultLevels = -1);
 
     //- The level planes of dict_ spanning surf along their direction
     levelPlanes planes(const targetSurface& surf, const label defaultLevels = -1) const;

@@ -1,4 +1,5 @@
 #include "torus.H"
+#include "levelPlanes.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -39,8 +40,7 @@ Foam::scalar Foam::targetShapes::torus::f(const point& p) const
 Foam::point Foam::targetShapes::torus::inside() const
 {
     // A point on the core circle
-    const vector seed = mag(axis_.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0);
-    return centre_ + R_*normalised(seed - (seed & axis_)*axis_);
+    return centre_ + R_*levelPlanes::perpendicular(axis_);
 }
 
 

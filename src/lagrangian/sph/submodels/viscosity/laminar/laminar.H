@@ -38,8 +38,6 @@ public:
 
     explicit laminar(const dictionary& dict);
 
-    virtual scalar nu() const { return nu_; }
-
     virtual void addCoeffs(viscousCoeffs& coeffs) const;
 };
 

@@ -60,9 +60,6 @@ public:
     //- False for `none`
     virtual bool active() const { return true; }
 
-    //- Kinematic viscosity for the viscous time-step limit
-    virtual scalar nu() const { return 0; }
-
     //- Add this model's coefficients; the cloud evaluates the pair terms
     //  (viscousCoeffs.H) in its single momentum pass
     virtual void addCoeffs(viscousCoeffs& coeffs) const = 0;
