@@ -8,7 +8,6 @@ and BENCH_DIR/benchmark.png. Missing or failed runs show as '-'.
 """
 import csv
 import os
-import re
 import subprocess
 import sys
 
@@ -18,34 +17,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import matplotlib.ticker
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from timefiles import grab, elapsed, rss_mb, exit_ok  # noqa: E402
+
 THREADS = (1, 2)
-
-
-def grab(path, pattern, conv=float):
-    """First group of pattern in the file, or None (run missing/failed)."""
-    try:
-        with open(path) as f:
-            m = re.search(pattern, f.read())
-    except OSError:
-        return None
-    return conv(m.group(1)) if m else None
-
-
-def elapsed(path):
-    """/usr/bin/time -v 'Elapsed (wall clock)' [h:]m:ss.ss in seconds."""
-    s = grab(path, r"Elapsed \(wall clock\).*: (\S+)", str)
-    return None if s is None else sum(
-        float(x)*60**i for i, x in enumerate(reversed(s.split(":"))))
-
-
-def rss_mb(path):
-    kb = grab(path, r"Maximum resident set size \(kbytes\): (\d+)")
-    return None if kb is None else kb/1024
 
 
 def sph_run(d, N, t):
     log, tim = f"{d}/sph-{N}/log.sphFoam.t{t}", f"{d}/sph-{N}/time.sphFoam.t{t}"
-    if grab(tim, r"Exit status: (\d+)", int) != 0:
+    if not exit_ok(tim):
         return None
     r = dict(
         fluid=grab(log, r"SPH cloud \S+: (\d+) fluid particles", int),
@@ -62,7 +42,7 @@ def sph_run(d, N, t):
 
 def interfoam_wall(d, N):
     tim = f"{d}/interFoam-{N}/time.interFoam.t1"
-    ok = grab(tim, r"Exit status: (\d+)", int) == 0
+    ok = exit_ok(tim)
     return elapsed(tim) if ok else None
 
 

@@ -22,6 +22,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from timefiles import grab_all, elapsed, rss_mb, exit_ok  # noqa: E402
+
 R, r = 1.0, 0.3
 
 
@@ -66,40 +69,22 @@ def torus(triangles, path):
     print(f'{path}: {len(tri)} triangles ({n} x {m} grid)')
 
 
-def grab(path, pattern, conv=float):
-    """First match's groups of pattern in the file, or None (missing/failed)."""
-    try:
-        with open(path) as f:
-            m = re.search(pattern, f.read())
-    except OSError:
-        return None
-    return m and tuple(map(conv, m.groups()))
-
-
-def elapsed(path):
-    """/usr/bin/time -v 'Elapsed (wall clock)' [h:]m:ss.ss in seconds."""
-    s = grab(path, r'Elapsed \(wall clock\).*: (\S+)', str)
-    return None if s is None else sum(
-        float(x)*60**i for i, x in enumerate(reversed(s[0].split(':'))))
-
-
 def run(d, tag):
     """Counts and seconds of one skeletonExtract run, or None if it failed."""
     log, tim = f'{d}/log.{tag}', f'{d}/time.{tag}'
-    if (grab(tim, r'Exit status: (\d+)', int) or (1,))[0] != 0:
+    if not exit_ok(tim):
         return None
-    g = grab(log, r'\((\w+)\): (\d+) nodes, (\d+) edges, (\d+) loops, '
+    g = grab_all(log, r'\((\w+)\): (\d+) nodes, (\d+) edges, (\d+) loops, '
              r'(\d+) components; (\d+) end,.*; (\S+) s '
              r'\(reading the surface (\S+) s\)\n', str)
     if g is None:
         return None
-    rss = grab(tim, r'Maximum resident set size \(kbytes\): (\d+)')
     with open(log) as f:
         warnings = len(re.findall(r'(?m)^--> FOAM Warning', f.read()))
     return dict(nodes=int(g[1]), edges=int(g[2]), loops=int(g[3]),
                 components=int(g[4]), ends=int(g[5]), seconds=float(g[6]),
                 read=float(g[7]),
-                wall=elapsed(tim), rss=rss and rss[0]/1024, warnings=warnings)
+                wall=elapsed(tim), rss=rss_mb(tim), warnings=warnings)
 
 
 def fit(x, y):
