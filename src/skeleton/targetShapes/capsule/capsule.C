@@ -15,14 +15,8 @@ Foam::targetShapes::capsule::capsule(const dictionary& dict)
 :
     p1_(dict.get<point>("p1")),
     p2_(dict.get<point>("p2")),
-    radius_(dict.get<scalar>("radius"))
-{
-    if (radius_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "radius must be > 0, not " << radius_ << exit(FatalIOError);
-    }
-}
+    radius_(dict.getCheck<scalar>("radius", [](scalar r) { return r > 0; }))
+{}
 
 
 Foam::scalar Foam::targetShapes::capsule::f(const point& p) const

@@ -14,14 +14,8 @@ namespace targetShapes
 Foam::targetShapes::sphere::sphere(const dictionary& dict)
 :
     centre_(dict.get<point>("centre")),
-    radius_(dict.get<scalar>("radius"))
-{
-    if (radius_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "radius must be > 0, not " << radius_ << exit(FatalIOError);
-    }
-}
+    radius_(dict.getCheck<scalar>("radius", [](scalar r) { return r > 0; }))
+{}
 
 
 // ************************************************************************* //
