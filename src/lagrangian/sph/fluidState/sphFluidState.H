@@ -84,8 +84,8 @@ public:
         p.setSize(n, Zero); h.setSize(n); m.setSize(n); id.setSize(n);
     }
 
-    //- Reorder the fluid arrays: new[k] = old[order[k]] (in parallel:
-    //  done every step)
+    //- Reorder the fluid arrays: new[k] = old[order[k]] (in parallel: done
+    //  at every neighbour-list build); the lists must be built again
     void permute(const labelList& order)
     {
         auto reorder = [&order](auto& f)

@@ -28,7 +28,6 @@ Foam::smoothingLengthModels::adaptiveDensity::adaptiveDensity
 )
 :
     smoothingLengthModel(dict),
-    dict_(dict),
     h0_(dict.get<scalar>("h0")),
     epsilon_(dict.getOrDefault<scalar>("epsilon", -1)),
     mean_(meanTypeNames.getOrDefault("mean", dict, meanType::geometric)),

@@ -61,7 +61,6 @@ public:
 
 private:
 
-    const dictionary dict_;
     scalar h0_;
     scalar epsilon_;
     const meanType mean_;
