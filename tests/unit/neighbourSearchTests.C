@@ -1,9 +1,10 @@
 /*---------------------------------------------------------------------------*\
     Neighbour-search tests: cellGrid against an O(N^2) brute force on random
-    2D and 3D point sets with per-point h varying by a factor 3, with and
-    without self, for a grid support equal to the largest pair cut-off and
-    wider; and that sort() returns a stable permutation grouping points by
-    grid cell.
+    2D and 3D point sets with per-point h varying by a factor 4 (pairs within
+    kappa max(h_i, h_j)): pairs() of one set and neighbours() of other query
+    points, on grids with cells sized for half, all and 1.7 times the
+    largest support (so queries scan from 1 to 8 cells out); and that sort()
+    returns a stable permutation grouping points by grid cell.
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
@@ -31,14 +32,14 @@ struct PointSet
     scalarField h;
 };
 
-// n random points in [0,1]x[0,0.6]x[0,0.4] (z = 0 in 2D), h in [h0, 3 h0]
+// n random points in [0,1]x[0,0.6]x[0,0.4] (z = 0 in 2D), h in [h0, 4 h0]
 PointSet randomPoints
 (
     const label nDim, const label n, const scalar h0, const unsigned seed
 )
 {
     std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> u(0, 1), uh(h0, 3*h0);
+    std::uniform_real_distribution<double> u(0, 1), uh(h0, 4*h0);
     const point top(1, 0.6, nDim == 3 ? 0.4 : 0);
     PointSet s{boundBox(point::zero, top), Vector<label>(1, 1, nDim == 3 ? 1 : -1),
         pointField(n), scalarField(n)};
@@ -67,7 +68,7 @@ std::vector<label> bruteForce
     std::vector<label> nb;
     forAll(s.x, j)
     {
-        if (j != self && mag(xi - s.x[j]) < kappa*(hi + s.h[j])/2) nb.push_back(j);
+        if (j != self && mag(xi - s.x[j]) < kappa*std::max(hi, s.h[j])) nb.push_back(j);
     }
     return nb;
 }
@@ -87,7 +88,7 @@ std::vector<label> gridList
 void checkAgainstBruteForce(const label nDim, const label n, const scalar h0)
 {
     const PointSet s = randomPoints(nDim, n, h0, nDim);
-    for (const scalar supportFactor : {1.0, 1.7})
+    for (const scalar supportFactor : {0.25, 1.0, 1.7})
     {
         cellGrid grid;
         grid.reset(s.box, supportFactor*kappa*max(s.h), s.solD);
@@ -95,50 +96,53 @@ void checkAgainstBruteForce(const label nDim, const label n, const scalar h0)
         const pointField xs(permuted(s.x, order));
         const scalarField hs(permuted(s.h, order));
 
-        for (const bool excludeSelf : {true, false})
-        {
-            neighbourList nbr;
-            grid.neighbours(xs, hs, xs, hs, kappa, excludeSelf, nbr);
-            ASSERT_EQ(nbr.size(), n);
+        neighbourList nbr;
+        grid.pairs(xs, hs, kappa, nbr);
+        ASSERT_EQ(nbr.size(), n);
 
-            label nMismatch = 0, nPairs = 0;
-            for (label k = 0; k < n; ++k)
+        label nMismatch = 0, nPairs = 0;
+        for (label k = 0; k < n; ++k)
+        {
+            const label i = order[k];
+            const auto expect = bruteForce(s.x[i], s.h[i], s, i);
+            nPairs += expect.size();
+            if (gridList(nbr, k, order) != expect && ++nMismatch <= 5)
             {
-                const label i = order[k];
-                const auto expect =
-                    bruteForce(s.x[i], s.h[i], s, excludeSelf ? i : -1);
-                nPairs += expect.size();
-                if (gridList(nbr, k, order) != expect && ++nMismatch <= 5)
+                ADD_FAILURE()
+                    << "point " << i << " at " << s.x[i] << ": grid finds "
+                    << nbr.end(k) - nbr.begin(k) << " neighbours, brute force "
+                    << expect.size();
+            }
+        }
+        EXPECT_EQ(nMismatch, 0) << nDim << "D, support factor " << supportFactor;
+        EXPECT_EQ(nbr.nPairs(), nPairs);
+        // Not a trivial set: several neighbours each
+        EXPECT_GT(nPairs, 5*n);
+
+        // Query points that are not the sorted set, with and without
+        // excluding equal indices
+        PointSet q = randomPoints(nDim, 500, h0, nDim + 10);
+        for (const bool excludeSelf : {false, true})
+        {
+            grid.neighbours(q.x, q.h, xs, hs, kappa, excludeSelf, nbr);
+            label nMismatch = 0;
+            forAll(q.x, k)
+            {
+                std::vector<label> expect = bruteForce(q.x[k], q.h[k], s, -1);
+                if (excludeSelf && k < n)
                 {
-                    ADD_FAILURE()
-                        << "point " << i << " at " << s.x[i] << ": grid finds "
-                        << nbr.end(k) - nbr.begin(k) << " neighbours, brute force "
-                        << expect.size();
+                    // Index k of the sorted set is point order[k]
+                    expect.erase
+                    (
+                        std::remove(expect.begin(), expect.end(), order[k]),
+                        expect.end()
+                    );
                 }
+                if (gridList(nbr, k, order) != expect) ++nMismatch;
             }
             EXPECT_EQ(nMismatch, 0)
-                << nDim << "D, support factor " << supportFactor
-                << ", excludeSelf " << excludeSelf;
-            EXPECT_EQ(nbr.nPairs(), nPairs);
-            // Not a trivial set: several neighbours each
-            EXPECT_GT(nPairs, 5*n);
+                << nDim << "D separate query points, excludeSelf " << excludeSelf;
         }
-
-        // Query points that are not the sorted set (no self exclusion),
-        // with h no larger than the grid was built for
-        PointSet q = randomPoints(nDim, 500, h0, nDim + 10);
-        q.h = min(q.h, max(s.h));
-        neighbourList nbr;
-        grid.neighbours(q.x, q.h, xs, hs, kappa, false, nbr);
-        label nMismatch = 0;
-        forAll(q.x, k)
-        {
-            if (gridList(nbr, k, order) != bruteForce(q.x[k], q.h[k], s, -1))
-            {
-                ++nMismatch;
-            }
-        }
-        EXPECT_EQ(nMismatch, 0) << nDim << "D separate query points";
     }
 }
 

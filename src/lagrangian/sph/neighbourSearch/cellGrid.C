@@ -1,8 +1,5 @@
 #include "cellGrid.H"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 Foam::FixedList<Foam::label, 3> Foam::cellGrid::cellCoord(const point& p) const
 {
@@ -24,7 +21,7 @@ void Foam::cellGrid::reset
 )
 {
     support_ = support;
-    cellSize_ = support/reach_;
+    cellSize_ = support/cellsPerSupport_;
     invCellSize_ = 1/cellSize_;
     origin_ = box.min();
     for (direction d = 0; d < 3; ++d)
@@ -79,83 +76,88 @@ void Foam::cellGrid::neighbours
     neighbourList& nbr
 ) const
 {
-    const label n = xq.size();
+    const scalar hsMax = hs.size() ? max(hs) : 0;
+    gather
+    (
+        xq, xs,
+        [&](const label i) { return kappa*max(hq[i], hsMax); },
+        [&](const label i, const label j, const scalar r2)
+        {
+            return
+                r2 < sqr(kappa*max(hq[i], hs[j]))
+             && !(excludeSelf && j == i);
+        },
+        nbr
+    );
+}
 
-    label nThreads = 1;
-    #ifdef _OPENMP
-    nThreads = omp_get_max_threads();
-    #endif
 
-    // Each thread fills its own contiguous block of particles into its own
-    // buffer (kept between calls: no allocation per step), then copies it
-    // to its place in the merged list
-    buffers_.setSize(nThreads);
-    labelList shift(nThreads + 1, Zero);
+void Foam::cellGrid::pairs
+(
+    const pointField& x,
+    const scalarField& h,
+    const scalar kappa,
+    neighbourList& nbr
+) const
+{
+    // Each particle gathers within its own support only ...
+    gather
+    (
+        x, x,
+        [&](const label i) { return kappa*h[i]; },
+        [&](const label i, const label j, const scalar r2)
+        {
+            return r2 < sqr(kappa*h[i]) && j != i;
+        },
+        nbr
+    );
+    const label n = x.size();
+    if (n == 0 || max(h) == min(h)) return;
 
-    // Thread blocks of equal work, not equal particle count: split where
-    // the previous call's pair count (particles barely move between calls)
-    // reaches t/nThreads of its total
-    labelList split(nThreads + 1);
-    const bool balance =
-        nbr.offsets_.size() == n + 1 && n > 0 && nbr.offsets_[n] > 0;
-    for (label t = 0; t <= nThreads; ++t)
+    // ... and gets the pairs only the longer kernel reached: i in j's list
+    // but j not in i's (r_ij >= kappa h_i)
+    auto missed = [&](const label i, const label j)
     {
-        split[t] =
-            balance
-          ? label
-            (
-                std::lower_bound
-                (
-                    nbr.offsets_.cbegin(), nbr.offsets_.cend(),
-                    (nbr.offsets_[n]*scalar(t))/nThreads
-                ) - nbr.offsets_.cbegin()
-            )
-          : (n*t)/nThreads;
+        return magSqr(x[i] - x[j]) >= sqr(kappa*h[j]);
+    };
+    labelList nExtra(n, Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        for (label k = nbr.begin(i); k < nbr.end(i); ++k)
+        {
+            const label j = nbr[k];
+            if (missed(i, j)) ++nExtra[j];
+        }
     }
-    split[0] = 0;
-    split[nThreads] = n;
+    if (sum(nExtra) == 0) return;
 
-    nbr.offsets_.setSize(n + 1);
+    const neighbourList gathered(nbr);
+    labelList fill(n);
     nbr.offsets_[0] = 0;
-
-    #pragma omp parallel num_threads(nThreads)
+    for (label i = 0; i < n; ++i)
     {
-        label t = 0;
-        #ifdef _OPENMP
-        t = omp_get_thread_num();
-        #endif
-        const label i0 = min(split[t], n), i1 = min(split[t + 1], n);
-        DynamicList<label>& buf = buffers_[t];
-        buf.clear();
-
-        for (label i = i0; i < i1; ++i)
+        const label nOwn = gathered.end(i) - gathered.begin(i);
+        fill[i] = nbr.offsets_[i] + nOwn;
+        nbr.offsets_[i + 1] = fill[i] + nExtra[i];
+    }
+    nbr.index_.setSize(nbr.offsets_[n]);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        std::copy
+        (
+            gathered.index().cbegin() + gathered.begin(i),
+            gathered.index().cbegin() + gathered.end(i),
+            nbr.index_.begin() + nbr.offsets_[i]
+        );
+    }
+    // Serial, so the lists come out in the same order every run
+    for (label i = 0; i < n; ++i)
+    {
+        for (label k = gathered.begin(i); k < gathered.end(i); ++k)
         {
-            const point& xi = xq[i];
-            const scalar hi = hq[i];
-            forEachNear
-            (
-                xi,
-                [&](const label j)
-                {
-                    const scalar rc = 0.5*kappa*(hi + hs[j]);
-                    if (magSqr(xi - xs[j]) < rc*rc && !(excludeSelf && j == i))
-                    {
-                        buf.append(j);
-                    }
-                }
-            );
-            nbr.offsets_[i + 1] = buf.size();
+            const label j = gathered[k];
+            if (missed(i, j)) nbr.index_[fill[j]++] = i;
         }
-        shift[t + 1] = buf.size();
-
-        #pragma omp barrier
-        #pragma omp single
-        {
-            for (label k = 0; k < nThreads; ++k) shift[k + 1] += shift[k];
-            nbr.index_.setSize(shift[nThreads]);
-        }
-
-        for (label i = i0; i < i1; ++i) nbr.offsets_[i + 1] += shift[t];
-        std::copy(buf.begin(), buf.end(), nbr.index_.begin() + shift[t]);
     }
 }

@@ -218,7 +218,6 @@ void Foam::sphCloud::updateNeighbours(const bool force)
 {
     sphFluidState& s = state_;
     const label n = s.size();
-    const scalar hMax = max(s.h);
     if (!force && s.xListed.size() == n && s.hListed.size() == n)
     {
         // A pair listed within (1 + skin) kappa h_ij0 is still complete
@@ -241,13 +240,11 @@ void Foam::sphCloud::updateNeighbours(const bool force)
         }
     }
 
-    const scalar reach = s.listKappa*hMax;
-    if (reach > grid_.support()*(1 + 1e-12) || grid_.nCells() <= 1)
-    {
-        grid_.reset(domain_, reach, mesh_.solutionD());
-    }
+    // Cells sized for the mean support: a short kernel scans few cells, a
+    // long one as many as it needs (cellGrid)
+    grid_.reset(domain_, s.listKappa*average(s.h), mesh_.solutionD());
     s.permute(grid_.sort(s.x));
-    grid_.neighbours(s.x, s.h, s.x, s.h, s.listKappa, true, s.fluidNbr);
+    grid_.pairs(s.x, s.h, s.listKappa, s.fluidNbr);
     if (boundary_->active())
     {
         boundary_->findNeighbours(s);

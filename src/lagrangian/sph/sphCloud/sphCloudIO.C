@@ -121,6 +121,8 @@ void Foam::sphCloud::writeEulerian() const
 
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
+    // The particles have moved less than the lists' skin since the sort
+    const label reach = grid_.reach(s.listKappa*max(s.h));
     #pragma omp parallel for schedule(static)
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {
@@ -130,6 +132,7 @@ void Foam::sphCloud::writeEulerian() const
         grid_.forEachNear
         (
             c,
+            reach,
             [&](const label j)
             {
                 const scalar w = s.m[j]/s.rho[j]*W.W(mag(c - s.x[j]), s.h[j]);
