@@ -1,11 +1,13 @@
 /*---------------------------------------------------------------------------*\
     Smoothing-length models: adaptiveDensity's mean densities and lambda
     against hand-computed values, h from a pilot density, intervals, clamps
-    and bad input.
+    and bad input; gradH's Newton solution of h = eta (m/rho)^(1/d) and its
+    Omega on a lattice summed independently.
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
 #include "adaptiveDensity.H"
+#include "gradH.H"
 #include "sphKernel.H"
 #include "sphKernelTable.H"
 #include "IStringStream.H"
@@ -70,7 +72,7 @@ TEST(adaptiveDensity, hFromPilotDensityClampedEveryInterval)
     label pilots = 0;
     scalarField hSeen;
     // The pilot is summed with h0 for every particle
-    auto pilot = [&](const smoothingLengthModel::selector&)
+    auto pilot = [&](const smoothingLengthModel::selector&, scalarField*)
     {
         ++pilots;
         hSeen = s.h;
@@ -159,7 +161,7 @@ TEST(adaptiveDensity, gateAdaptsOnlyTheSparse)
     const autoPtr<sphKernel> k = sphKernel::New(dict("type wendlandC2;"), 2);
     const sphKernelTable W(*k);
     List<bool> asked(3, false);
-    auto pilot = [&](const smoothingLengthModel::selector& select)
+    auto pilot = [&](const smoothingLengthModel::selector& select, scalarField*)
     {
         EXPECT_TRUE(bool(select));
         forAll(asked, i) asked[i] = select(i);
@@ -174,4 +176,65 @@ TEST(adaptiveDensity, gateAdaptsOnlyTheSparse)
     EXPECT_NEAR(s.h[0], 0.02, 1e-15);
     EXPECT_EQ(s.h[1], 0.01);
     EXPECT_EQ(s.h[2], 0.01);
+}
+
+
+// gradH's Newton steps on a square lattice of spacing dx, with the density
+// summed independently over the lattice: h must end on h = eta (m/rho)^(1/2)
+// from a start 30 % off, Omega must match 1 + h/(2 rho) drho/dh by a finite
+// difference, and dW/dh must match a difference quotient of the table
+TEST(gradH, newtonSolvesTheLatticeRelation)
+{
+    const scalar dx = 0.01, rho0 = 1000, m = rho0*dx*dx, eta = 1.3;
+    const autoPtr<sphKernel> k = sphKernel::New(dict("type cubicSpline;"), 2);
+    const sphKernelTable W(*k);
+
+    auto latticeSums = [&](const scalar h, scalar& dRhodh)
+    {
+        scalar rho = 0;
+        dRhodh = 0;
+        for (int a = -10; a <= 10; ++a)
+        {
+            for (int b = -10; b <= 10; ++b)
+            {
+                const scalar r = dx*std::sqrt(scalar(a*a + b*b));
+                rho += m*W.W(r, h);
+                dRhodh += m*W.dWdh(r, h);
+            }
+        }
+        return rho;
+    };
+
+    for (const scalar r : {0.0, 0.005, 0.013, 0.019})
+    {
+        const scalar h = 0.01, e = 1e-6;
+        // Table interpolation error: 1e-3 of the scale W(0, h)/h of dW/dh
+        EXPECT_NEAR(W.dWdh(r, h), (W.W(r, h + e) - W.W(r, h - e))/(2*e), 1e-3*W.W(0, h)/h);
+    }
+
+    smoothingLengthModels::gradH model(dict("h0 0.013; eta 1.3; tolerance 1e-10;"));
+    sphFluidState s;
+    s.nDim = 2;
+    s.setSize(1);
+    s.m = m;
+    s.h = 1.3*eta*dx;
+    model.initialise(s);
+    auto density = [&](const smoothingLengthModel::selector&, scalarField* dRhodh)
+    {
+        EXPECT_TRUE(dRhodh);
+        tmp<scalarField> rho(new scalarField(1));
+        rho.ref()[0] = latticeSums(s.h[0], (*dRhodh)[0]);
+        return rho;
+    };
+    ASSERT_TRUE(model.correct(s, W, density));
+    scalar dRhodh;
+    const scalar rho = latticeSums(s.h[0], dRhodh);
+    EXPECT_NEAR(s.h[0]/(eta*std::sqrt(m/rho)), 1, 1e-9);
+    // Converged before the cap of 10 passes (measured 7 to 1e-10: the
+    // table's dW/dh differs from its W's slope by ~1e-3, so Newton is
+    // quadratic only to there)
+    EXPECT_LT(model.meanPasses(), 10);
+    EXPECT_NEAR(s.omega[0], 1 + s.h[0]/(2*rho)*dRhodh, 1e-6);
+    // On a lattice with h = 1.3 dx the density is close to rho0
+    EXPECT_NEAR(rho/rho0, 1, 0.02);
 }

@@ -46,6 +46,9 @@ public:
         scalarField m;
         labelList id;
 
+        //- Grad-h factors Omega_i (conservative variable h; else empty)
+        scalarField omega;
+
         //- Fluid neighbours (excluding self) and boundary neighbours: all
         //  pairs within listKappa h_ij, which exceeds the kernel's support
         //  by a skin (Verlet lists; pairs past the support add exactly 0)
@@ -97,6 +100,7 @@ public:
         };
         reorder(x); reorder(U); reorder(a); reorder(rho);
         reorder(p); reorder(h); reorder(m); reorder(id);
+        if (omega.size() == order.size()) reorder(omega);
         xListed.clear();
         hListed.clear();
     }

@@ -117,6 +117,20 @@ Foam::sphCloud::sphCloud
     );
 
     smoothingLength_->initialise(state_);
+    if
+    (
+        smoothingLength_->conservative()
+     && (
+            density_ != densityForm::summation
+         || pressureGradient_ != pressureGradientForm::monaghan
+        )
+    )
+    {
+        FatalIOErrorInFunction(dict_)
+            << "smoothingLength " << smoothingLength_->type() << " is the"
+            << " conservative variable-h form: it needs density summation and"
+            << " pressureGradient monaghan" << exit(FatalIOError);
+    }
     if (min(state_.h) <= 0)
     {
         FatalIOErrorInFunction(dict_)
@@ -259,7 +273,8 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
 (
     const bool pairGradients,
     const bool walls,
-    const std::function<bool(label)>& select
+    const std::function<bool(label)>& select,
+    scalarField* dRhodh
 )
 {
     const sphFluidState& s = state_;
@@ -267,24 +282,33 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
     const label n = s.size();
     if (pairGradients) state_.gradW.setSize(s.fluidNbr.nPairs());
     DynamicList<scalar>& gradW = state_.gradW;
+    if (dRhodh) dRhodh->setSize(n, Zero);
+
+    // The conservative form gathers with the particle's own h
+    const bool own = smoothingLength_->conservative();
     tmp<scalarField> trho(new scalarField(s.size(), Zero));
     scalarField& rho = trho.ref();
     #pragma omp parallel for schedule(dynamic, 256)
     for (label i = 0; i < n; ++i)
     {
         if (select && !select(i)) continue;
-        scalar sum = s.m[i]*W.W(0, s.h[i]);
+        const scalar hi = s.h[i];
+        scalar sum = s.m[i]*W.W(0, hi);
+        scalar dsum = dRhodh ? s.m[i]*W.dWdh(0, hi) : 0;
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
             const label j = s.fluidNbr[k];
             const scalar r = mag(s.x[i] - s.x[j]);
-            sum += s.m[j]*W.W(r, s.h[i], s.h[j]);
+            const scalar hj = own ? hi : s.h[j];
+            sum += s.m[j]*W.W(r, hi, hj);
+            if (dRhodh) dsum += s.m[j]*W.dWdh(r, hi);
             if (pairGradients)
             {
-                gradW[k] = r > VSMALL ? W.dWdr(r, s.h[i], s.h[j])/r : 0;
+                gradW[k] = r > VSMALL ? W.dWdr(r, hi, hj)/r : 0;
             }
         }
         rho[i] = sum;
+        if (dRhodh) (*dRhodh)[i] = dsum;
     }
     if (walls && boundary_->active())
     {
@@ -304,11 +328,12 @@ void Foam::sphCloud::computeDensity()
 
 Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity
 (
-    const std::function<bool(label)>& select
+    const std::function<bool(label)>& select,
+    scalarField* dRhodh
 )
 {
     updateNeighbours();
-    return densitySum(false, true, select);
+    return densitySum(false, true, select, dRhodh);
 }
 
 
@@ -316,17 +341,23 @@ template
 <
     Foam::sphCloud::pressureGradientForm P,
     bool Artificial,
-    bool Laminar
+    bool Laminar,
+    bool GradH
 >
 void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
 {
     const sphFluidState& s = state_;
+    const sphKernelTable& W = *W_;
     const label n = s.size();
     const scalar c0 = eos_->c0();
 
-    // Per-particle factors once rather than a division per pair
+    // Per-particle factors once rather than a division per pair; grad-h
+    // divides p/rho^2 by Omega
     const scalarField invRho(1/s.rho);
-    const scalarField pOverRho2(s.p*sqr(invRho));
+    const scalarField pOverRho2
+    (
+        GradH ? s.p*sqr(invRho)/s.omega : s.p*sqr(invRho)
+    );
 
     // Dynamic: pair counts vary (free surface, walls), blocks of 256 keep
     // the two threads even at negligible scheduling cost
@@ -340,12 +371,27 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
         {
             const label j = s.fluidNbr[k];
             const vector rij = xi - s.x[j];
-            const scalar g = s.gradW[k];
+
+            // (dW/dr)/r: the pair's symmetrised one, or with grad-h the
+            // mean of W(h_i)'s (stored) and W(h_j)'s for the viscous terms
+            scalar g = s.gradW[k];
+            scalar gj = 0;
+            if (GradH)
+            {
+                const scalar r = mag(rij);
+                gj = r > VSMALL ? W.dWdr(r, s.h[j])/r : 0;
+            }
 
             // Factor of -m_j grad W_ij: pressure (monaghan conserves
             // momentum; mueller2003 is the seed's eq. 2.14 over rho_i)
+            vector aij =
+                GradH
+              ? (pOverRho2[i]*g + pOverRho2[j]*gj)*rij
+              : vector::zero;
+            if (GradH) g = 0.5*(g + gj);
             scalar f =
-                P == pressureGradientForm::monaghan
+                GradH ? 0
+              : P == pressureGradientForm::monaghan
               ? pOverRho2[i] + pOverRho2[j]
               : 0.5*(s.p[i] + s.p[j])*invRho[i]*invRho[j];
 
@@ -366,27 +412,27 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
                        *vij;
                 }
             }
-            ai -= s.m[j]*f*g*rij;
+            ai -= s.m[j]*(f*g*rij + aij);
         }
         state_.a[i] += ai;
     }
 }
 
 
-template<Foam::sphCloud::pressureGradientForm P>
+template<Foam::sphCloud::pressureGradientForm P, bool GradH>
 void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
 {
     if (v.artificial())
     {
         v.laminar()
-      ? addPairAccelerations<P, true, true>(v)
-      : addPairAccelerations<P, true, false>(v);
+      ? addPairAccelerations<P, true, true, GradH>(v)
+      : addPairAccelerations<P, true, false, GradH>(v);
     }
     else
     {
         v.laminar()
-      ? addPairAccelerations<P, false, true>(v)
-      : addPairAccelerations<P, false, false>(v);
+      ? addPairAccelerations<P, false, true, GradH>(v)
+      : addPairAccelerations<P, false, false, GradH>(v);
     }
 }
 
@@ -401,9 +447,13 @@ void Foam::sphCloud::estimateDensity(const bool fresh)
         smoothingLength_->correct
         (
             state_, *W_,
-            [this](const smoothingLengthModel::selector& select)
+            [this]
+            (
+                const smoothingLengthModel::selector& select,
+                scalarField* dRhodh
+            )
             {
-                return summationDensity(select);
+                return summationDensity(select, dRhodh);
             }
         )
     )
@@ -425,14 +475,17 @@ void Foam::sphCloud::computeAccelerations()
     }
 
     state_.a = g_;
-    switch (pressureGradient_)
+    if (smoothingLength_->conservative())
     {
-        case pressureGradientForm::monaghan:
-            addPairAccelerations<pressureGradientForm::monaghan>(viscous_);
-            break;
-        case pressureGradientForm::mueller2003:
-            addPairAccelerations<pressureGradientForm::mueller2003>(viscous_);
-            break;
+        addPairAccelerations<pressureGradientForm::monaghan, true>(viscous_);
+    }
+    else if (pressureGradient_ == pressureGradientForm::monaghan)
+    {
+        addPairAccelerations<pressureGradientForm::monaghan, false>(viscous_);
+    }
+    else
+    {
+        addPairAccelerations<pressureGradientForm::mueller2003, false>(viscous_);
     }
     if (boundary_->active())
     {

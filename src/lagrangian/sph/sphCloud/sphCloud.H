@@ -19,7 +19,8 @@ Description
     integrated with the positions in the drift instead (leapfrog on (x, rho)).
     An optional `damping` dictionary settles a scene at rest first.
     `kernelSymmetrisation meanLength|meanKernel;` chooses how pairs with
-    different h are symmetrised (sphKernelTable.H; default meanLength).
+    different h are symmetrised (sphKernelTable.H; default meanLength);
+    smoothingLength gradH replaces both by the conservative grad-h form.
 
 SourceFiles
     sphCloud.C
@@ -133,17 +134,20 @@ private:
         (
             const bool pairGradients,
             const bool walls,
-            const std::function<bool(label)>& select = nullptr
+            const std::function<bool(label)>& select = nullptr,
+            scalarField* dRhodh = nullptr
         );
 
         //- Pair kernel gradients and, for summation, the density
         void computeDensity();
 
         //- Summation density at the current h into a new field, at the
-        //  listed particles only (nullptr: all); the state's untouched
+        //  listed particles only (nullptr: all), with its h-derivative if
+        //  asked; the state's untouched
         tmp<scalarField> summationDensity
         (
-            const std::function<bool(label)>& select = nullptr
+            const std::function<bool(label)>& select = nullptr,
+            scalarField* dRhodh = nullptr
         );
 
         //- Continuity: rho += dt sum_j m_j v_ij . grad W_ij (+ walls)
@@ -153,12 +157,13 @@ private:
         label findCell(const point& p) const;
 
         //- Pressure and every viscosity model in one pass over the fluid
-        //  pairs; compile-time switches keep unselected terms out of it
-        template<pressureGradientForm P, bool Artificial, bool Laminar>
+        //  pairs; compile-time switches keep unselected terms out of it.
+        //  GradH: the conservative variable-h pressure force (gradH.H)
+        template<pressureGradientForm P, bool Artificial, bool Laminar, bool GradH>
         void addPairAccelerations(const viscousCoeffs& v);
 
         //- The instantiation for the selected models
-        template<pressureGradientForm P>
+        template<pressureGradientForm P, bool GradH>
         void addPairAccelerations(const viscousCoeffs& v);
 
 public:

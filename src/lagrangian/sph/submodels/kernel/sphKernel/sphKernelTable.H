@@ -103,6 +103,13 @@ public:
         return q < kappa ? lookup(lapW_, q)*invHd(h)/(h*h) : 0;
     }
 
+    //- dW/dh at fixed r: W = h^-d f(r/h) gives -(d W + r dW/dr)/h (the
+    //  grad-h terms' derivative)
+    inline scalar dWdh(const scalar r, const scalar h) const
+    {
+        return -(nDim_*W(r, h) + r*dWdr(r, h))/h;
+    }
+
     symmetrisation pairForm() const { return pair_; }
 
     //- W of the pair (i, j), symmetrised as chosen

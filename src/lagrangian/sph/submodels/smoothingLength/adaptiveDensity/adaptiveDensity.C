@@ -119,7 +119,7 @@ bool Foam::smoothingLengthModels::adaptiveDensity::correct
         const scalar rhoGate = gate_*g;
         const selector sparse = [&s, rhoGate](label i) { return s.rho[i] < rhoGate; };
         s.h = h0_;
-        const tmp<scalarField> trho = density(sparse);
+        const tmp<scalarField> trho = density(sparse, nullptr);
         const scalarField& rhoPilot = trho();
         forAll(s.h, i)
         {
@@ -133,7 +133,7 @@ bool Foam::smoothingLengthModels::adaptiveDensity::correct
 
     // Pilot density with one length for all (eq. 2.19)
     s.h = h0_;
-    const tmp<scalarField> rhoPilot = density(selector());
+    const tmp<scalarField> rhoPilot = density(selector(), nullptr);
     s.h = min(max(h0_*lambda(rhoPilot(), epsilon_, mean_, trim_), hMin_), hMax_);
     return true;
 }

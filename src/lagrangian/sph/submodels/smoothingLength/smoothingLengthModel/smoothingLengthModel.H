@@ -56,9 +56,16 @@ public:
     //  leaving the cloud's own density alone: an adaptive model's pilot.
     //  Only where select(i) holds (an empty select: everywhere; others
     //  hold 0). The cloud may re-sort the particles first, so select is
-    //  asked after that, of the state as it then is.
+    //  asked after that, of the state as it then is. Given dRhodh, it
+    //  also fills it with sum_j m_j dW(r_ij, h_i)/dh_i (fluid pairs).
     using selector = std::function<bool(label)>;
-    using densityFunction = std::function<tmp<scalarField>(const selector&)>;
+    using densityFunction =
+        std::function<tmp<scalarField>(const selector&, scalarField* dRhodh)>;
+
+    //- True for the conservative variable-h form (gradH): the cloud sums
+    //  each density with the particle's own h, rho_i = sum_j m_j W(r_ij, h_i),
+    //  and weights the pressure force by the model's s.omega
+    virtual bool conservative() const { return false; }
 
     //- Update h for the current positions; false if h did not change
     virtual bool correct
