@@ -4,7 +4,9 @@ time_dirs(case)               numeric time directories, sorted
 read_internal_field(path)     internalField of a vol field
 read_positions(path)          (n, 3) particle positions (old ascii format)
 read_cloud_field(path)        an ascii IOField of a cloud (scalars/vectors)
+write_csv(path, rows, cols)   the scripts' result tables
 """
+import csv
 import os
 import re
 
@@ -111,3 +113,12 @@ def cloud_difference(case_a, case_b, time, cloud='sph'):
     if na != nb:
         return na, nb, float('inf'), float('inf')
     return na, nb, np.abs(xa - xb).max(), np.abs(ua - ub).max()
+
+
+def write_csv(path, rows, cols, digits=6):
+    """Rows (dicts) as CSV with the given columns, floats to digits figures."""
+    with open(path, 'w', newline='') as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for r in rows:
+            w.writerow([f'{r[c]:.{digits}g}' if isinstance(r[c], float) else r[c] for c in cols])

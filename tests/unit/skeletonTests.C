@@ -17,6 +17,8 @@
 #include "OSspecific.H"
 #include "OFstream.H"
 #include "IStringStream.H"
+#include "contour.H"
+#include "sphKernel.H"
 
 #include <functional>
 #include <map>
@@ -433,9 +435,55 @@ TEST_F(skeletonShapes, contourWeightFitsTheCircle)
             EXPECT_NEAR(w*R, r, 0.01*r) << "node " << i << " at z " << n.position.z();
             // Contour outside the kernel circle: grow; inside: shrink
             EXPECT_EQ(w > 1, R < r);
+            // A 2D run in the x-z plane sees the two rays along x only
+            EXPECT_NEAR(s.contourWeight(i, R, 16, vector(0, 1, 0))*R, r, 0.01*r);
         }
     }
     // A node without contours leaves the radius alone
     const skeleton path = extract("type pathLine; points ((0 0 0) (1 0 0));");
     EXPECT_EQ(path.contourWeight(0, 0.3), 1);
+}
+
+
+// The contour smoothing-length model on a sphere: the control particle at
+// a node (the particle nearest to it) gets kernel radius kappa h = the
+// contour radius there; a particle halfway out of its kernel gets the
+// blend b w_c + 1 - b with b = W(r, h)/W(0, h); one out of reach keeps h.
+// contourDensity adds w_d = (rho/mean)^(-epsilon) on top.
+TEST_F(skeletonShapes, contourModelFitsKernelsToTheContour)
+{
+    const std::string d =
+        "skeleton { type reebGraph; surface sphere0.05.stl; levels 8; }"
+        " nodes all; hMin 0.01; hMax 2; surfaceDir \"" + dir_ + "\";";
+    smoothingLengthModels::contour model(dict(d));
+    const skeleton& sk = model.target();
+    ASSERT_EQ(model.nodes().size(), 8);
+    const label c = 3;
+    const point xc = sk.nodes()[c].position;
+    const scalar r = sk.contourLength(c)/(2*pi);
+
+    const autoPtr<sphKernel> k = sphKernel::New(dict("type wendlandC2;"), 3);
+    const sphKernelTable W(*k);
+    const scalar h = 0.05;
+    sphFluidState s;
+    s.setSize(3);
+    // Particle 0 on node c, 1 at half its kernel radius sideways (nearer to
+    // c than to any other node's), 2 far outside the sphere
+    s.x[0] = xc;
+    s.x[1] = xc + vector(h, 0, 0);
+    s.x[2] = point(5, 5, 5);
+    s.h = h;
+    s.m = 1;
+    model.initialise(s);
+    auto noDensity = [](const smoothingLengthModel::selector&, scalarField*)
+    {
+        ADD_FAILURE() << "contour needs no density";
+        return tmp<scalarField>(new scalarField());
+    };
+    ASSERT_TRUE(model.correct(s, W, noDensity));
+    EXPECT_NEAR(W.kappa*s.h[0], r, 0.01*r);
+    const scalar wc = r/(W.kappa*h);
+    const scalar b = W.W(h, h)/W.W(0, h);
+    EXPECT_NEAR(s.h[1], h*(b*wc + 1 - b), 0.01*h*wc);
+    EXPECT_EQ(s.h[2], h);
 }

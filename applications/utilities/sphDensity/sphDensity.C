@@ -6,8 +6,9 @@ Description
     The SPH density estimate of a cloud as it stands, for static accuracy
     studies: builds the cloud (smoothing-length model included, so adaptive
     models adapt), times `repeats` full evaluations (neighbour lists,
-    smoothing lengths, density) and writes the cloud's rho and h back to
-    the start time. Gravity is ignored.
+    smoothing lengths, density), each from the particles as read (so a
+    model that adapts from the previous h adapts once), and writes the
+    cloud's rho and h back to the start time. Gravity is ignored.
 
 Usage
     sphDensity [-cloud name] [-repeats N]
@@ -42,6 +43,7 @@ int main(int argc, char *argv[])
     scalar best = VGREAT;
     for (label r = 0; r < repeats; ++r)
     {
+        cloud.resetState();
         const clockValue start(true);
         cloud.estimateDensity(true);
         best = min(best, scalar(start.elapsed()));

@@ -5,8 +5,9 @@ Application
 Description
     Seeds an SPH cloud from system/sphInitDict: boxes, spheres, cylinders
     and closed surfaces (constant/triSurface, CGAL inside test) filled at
-    spacing dx on a lattice or jittered lattice, and Gaussian blobs of N
-    particles. Lattice masses are calibrated so that the kernel sum of a
+    spacing dx on a lattice or jittered lattice (`stride n` in a region:
+    every n-th lattice point, a sparse region of the same particle mass),
+    and Gaussian blobs of N particles. Lattice masses are calibrated so that the kernel sum of a
     full lattice gives exactly rho0. Every input is checked before anything
     is written.
 
@@ -213,6 +214,16 @@ int main(int argc, char *argv[])
                 inside = [&S](const point& p) { return S.inside(p); };
             }
 
+            // A sparse region: every stride-th lattice point along each
+            // axis, at the lattice mass (density rho0/stride^d)
+            const label stride = rd.getOrDefault<label>("stride", 1);
+            if (stride < 1)
+            {
+                FatalIOErrorInFunction(rd)
+                    << "stride must be >= 1 (every stride-th lattice point),"
+                    << " not " << stride << exit(FatalIOError);
+            }
+
             FixedList<label, 3> lo, hi;
             for (direction d = 0; d < 3; ++d)
             {
@@ -238,7 +249,15 @@ int main(int argc, char *argv[])
                 // region's own mid-plane is irrelevant)
                 point pt = p;
                 if (emptyDir >= 0) pt[emptyDir] = 0.5*(rb.min()[emptyDir] + rb.max()[emptyDir]);
-                if (!inside(pt) || used.found(ijk)) continue;
+                if
+                (
+                    (ijk[0] - lo[0]) % stride || (ijk[1] - lo[1]) % stride
+                 || (ijk[2] - lo[2]) % stride
+                 || !inside(pt) || used.found(ijk)
+                )
+                {
+                    continue;
+                }
                 used.insert(ijk);
                 if (jitter > 0)
                 {

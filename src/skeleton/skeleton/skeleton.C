@@ -163,20 +163,25 @@ Foam::scalar Foam::skeleton::contourWeight
 (
     const label nodei,
     const scalar kernelRadius,
-    const label nDirs
+    const label nDirs,
+    const vector& planeNormal
 ) const
 {
-    // In-plane axes normal to the height direction
+    // In-plane axes normal to the height direction; in 2D the one axis
+    // in the run's plane, both ways
     const vector& n = direction_;
-    const vector e1 = levelPlanes::perpendicular(n);
-    const vector e2 = n ^ e1;
+    const bool planar = mag(planeNormal) > VSMALL;
+    const vector e1 =
+        planar ? normalised(n ^ planeNormal) : levelPlanes::perpendicular(n);
+    const vector e2 = planar ? vector::zero : n ^ e1;
+    const label nRays = planar ? 2 : nDirs;
     const point& p = nodes_[nodei].position;
 
     scalar sum = 0;
     label hits = 0;
-    for (label k = 0; k < nDirs; ++k)
+    for (label k = 0; k < nRays; ++k)
     {
-        const scalar a = constant::mathematical::twoPi*k/nDirs;
+        const scalar a = constant::mathematical::twoPi*k/nRays;
         const scalar rho = contourDistance(nodei, p, std::cos(a)*e1 + std::sin(a)*e2);
         if (rho < VGREAT)
         {

@@ -118,11 +118,14 @@ public:
         //      w_c = 1 + mean(d_k)/R,
         //  so w_c R = mean(rho_k): the kernel radius that fits the contour.
         //  Directions that meet no contour are left out; 1 if none does.
+        //  A 2D run (planeNormal: its empty direction) takes the two
+        //  directions in its plane only, so w_c R is the half-width there.
         scalar contourWeight
         (
             const label nodei,
             const scalar kernelRadius,
-            const label nDirs = 16
+            const label nDirs = 16,
+            const vector& planeNormal = Zero
         ) const;
 
         //- Distance to the target surface, negative inside (see Description)

@@ -7,7 +7,6 @@ read from each run's system/sphInitDict. Errors at the particles:
   L1 = mean|rho_sph - rho|/mean(rho),  L2 = rms(rho_sph - rho)/rms(rho),
 overall and in the sparse tail (rho below 10 % of its peak there).
 """
-import csv
 import os
 import re
 import sys
@@ -18,18 +17,19 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
-from foamio import read_positions, read_cloud_field  # noqa: E402
+from foamio import read_positions, read_cloud_field, write_csv  # noqa: E402
 
 runs = sys.argv[1]
 
 
 def blobs(case):
     text = open(os.path.join(case, 'system', 'sphInitDict')).read()
-    pat = (r'type\s+gaussian;\s*centre\s*\(([-\d.e]+)\s+([-\d.e]+)\s+[-\d.e]+\);'
+    # As written by hand or re-formatted by foamDictionary
+    pat = (r'type\s+gaussian;\s*centre\s*\(\s*([-\d.e]+)\s+([-\d.e]+)\s+[-\d.e]+\s*\);'
            r'\s*sigma\s+([\d.e]+);\s*n\s+(\d+);\s*mass\s+([\d.e]+);')
     found = [tuple(map(float, m)) for m in re.findall(pat, text)]
     # Every region must be understood, or the 'true' density is wrong
-    if len(found) != text.count('type gaussian') or not found:
+    if len(found) != len(re.findall(r'type\s+gaussian', text)) or not found:
         sys.exit(f'{case}: cannot read every gaussian region of sphInitDict')
     return found
 
@@ -45,6 +45,8 @@ def true_density(x, bl):
 rows = []
 for tset in sorted(os.listdir(runs)):
     for name in sorted(os.listdir(os.path.join(runs, tset))):
+        if name == 'shape':
+            continue
         case = os.path.join(runs, tset, name)
         d = os.path.join(case, '0', 'lagrangian', 'sph')
         x = read_positions(os.path.join(d, 'positions'))
@@ -70,23 +72,18 @@ for tset in sorted(os.listdir(runs)):
                          hMin=h.min(), hMax=h.max(), x=x, h=h))
 
 rows.sort(key=lambda r: (r['set'], r['model'], float(r['param'])))
+
+# Model families: colour and the parameter's label in the charts
+MODELS = {'fixed': ('tab:blue', 'h '), 'adaptive': ('tab:red', 'eps '),
+          'contourDensity': ('tab:green', 'eps '), 'contour': ('tab:olive', ''),
+          'gradH': ('tab:purple', 'eta ')}
 cols = ['set', 'model', 'param', 'n', 'nTail', 'seconds', 'L1', 'L2', 'tailL1', 'tailL2', 'hMin', 'hMax']
-with open('errors.csv', 'w', newline='') as f:
-    w = csv.writer(f)
-    w.writerow(cols)
-    for r in rows:
-        w.writerow([r[c] if not isinstance(r[c], float) else f'{r[c]:.6g}' for c in cols])
-print(f"{'set':>10} {'model':>9} {'h/eps':>6} {'n':>5} {'tail':>5} {'seconds':>9} "
-      f"{'L1':>7} {'L2':>7} {'tail L1':>8} {'tail L2':>8} {'h range':>14}")
-for r in rows:
-    print(f"{r['set']:>10} {r['model']:>9} {r['param']:>6} {r['n']:>5} {r['nTail']:>5} "
-          f"{r['seconds']:9.4f} {r['L1']:7.3f} {r['L2']:7.3f} {r['tailL1']:8.3f} "
-          f"{r['tailL2']:8.3f} {r['hMin']:6.1f}-{r['hMax']:<6.1f}")
+write_csv('errors.csv', rows, cols)
 
 # Best of each family per set, by tail L1
 print()
 for tset in sorted({r['set'] for r in rows}):
-    for model in ('fixed', 'adaptive'):
+    for model in MODELS:
         fam = [r for r in rows if r['set'] == tset and r['model'] == model]
         if fam:
             b = min(fam, key=lambda r: r['tailL1'])
@@ -96,7 +93,7 @@ for tset in sorted({r['set'] for r in rows}):
 fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
 for ax, key, title in zip(axes, ('L1', 'tailL1'), ('all particles', 'sparse tail (rho < 10 % of peak)')):
     for tset, mark in (('blobs', 'o'), ('lowDensity', 's')):
-        for model, colour in (('fixed', 'tab:blue'), ('adaptive', 'tab:red')):
+        for model, (colour, tag) in MODELS.items():
             fam = [r for r in rows if r['set'] == tset and r['model'] == model]
             if not fam:
                 continue
@@ -104,7 +101,9 @@ for ax, key, title in zip(axes, ('L1', 'tailL1'), ('all particles', 'sparse tail
                     color=colour, alpha=1 if tset == 'blobs' else 0.5,
                     label=f'{model} ({tset})')
             for r in fam:
-                ax.annotate(('h ' if model == 'fixed' else 'eps ') + r['param'],
+                if not tag:
+                    continue
+                ax.annotate(tag + r['param'],
                             (r['seconds'], r[key]), fontsize=6,
                             xytext=(3, 3), textcoords='offset points')
     ax.set_xscale('log')
@@ -119,9 +118,10 @@ fig.savefig('errorVsTime.png', dpi=120)
 
 # Kernel radii (2h) of the best fixed and best adaptive runs, like the
 # seed's Figures 5-4 and 5-6
-fig, axes = plt.subplots(2, 2, figsize=(10, 10))
+shown = ('fixed', 'adaptive', 'contourDensity', 'gradH')
+fig, axes = plt.subplots(2, len(shown), figsize=(5*len(shown), 10))
 for row, tset in enumerate(('blobs', 'lowDensity')):
-    for col, model in enumerate(('fixed', 'adaptive')):
+    for col, model in enumerate(shown):
         fam = [r for r in rows if r['set'] == tset and r['model'] == model]
         ax = axes[row, col]
         if not fam:
@@ -130,7 +130,7 @@ for row, tset in enumerate(('blobs', 'lowDensity')):
         b = min(fam, key=lambda r: r['tailL1'])
         for (px, py, _), hh in zip(b['x'], b['h']):
             ax.add_patch(plt.Circle((px, py), 2*hh, fill=False, lw=0.3,
-                                    color='tab:red' if model == 'adaptive' else 'tab:blue',
+                                    color=MODELS[model][0],
                                     alpha=0.5))
         ax.plot(b['x'][:, 0], b['x'][:, 1], 'k.', ms=1.5)
         ax.set_xlim(0, 500)

@@ -465,6 +465,15 @@ void Foam::sphCloud::estimateDensity(const bool fresh)
 }
 
 
+void Foam::sphCloud::resetState()
+{
+    readState();
+    state_.xListed.clear();
+    state_.hListed.clear();
+    smoothingLength_->initialise(state_);
+}
+
+
 void Foam::sphCloud::computeAccelerations()
 {
     estimateDensity();

@@ -209,6 +209,11 @@ public:
         //  positions (fresh: lists rebuilt even if still valid)
         void estimateDensity(const bool fresh = false);
 
+        //- Back to the particles as read (or last stored), the
+        //  smoothing-length model restarted: repeated static estimates
+        //  then each start from the same state
+        void resetState();
+
         //- Neighbours, h, density, pressure and accelerations
         void computeAccelerations();
 

@@ -1,0 +1,185 @@
+#include "contourDensity.H"
+#include "skeletonModel.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace smoothingLengthModels
+{
+    defineTypeNameAndDebug(contourDensity, 0);
+    addToRunTimeSelectionTable(smoothingLengthModel, contourDensity, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::smoothingLengthModels::contourDensity::contourDensity
+(
+    const dictionary& dict,
+    const bool densityWeight
+)
+:
+    smoothingLengthModel(dict),
+    h0_(dict.getOrDefault<scalar>("h0", 0)),
+    epsilon_(densityWeight ? dict.getOrDefault<scalar>("epsilon", -1) : 0),
+    mean_
+    (
+        adaptiveDensity::meanTypeNames.getOrDefault
+        (
+            "mean", dict, adaptiveDensity::meanType::arithmetic
+        )
+    ),
+    hMin_(dict.get<scalar>("hMin")),
+    hMax_(dict.get<scalar>("hMax")),
+    interval_(dict.getOrDefault<label>("interval", 1)),
+    calls_(0)
+{
+    auto fail = [&](const char* what)
+    {
+        FatalIOErrorInFunction(dict) << what << exit(FatalIOError);
+    };
+    if (densityWeight && dict.found("epsilon") && (epsilon_ < 0 || epsilon_ > 1))
+    {
+        fail("epsilon must be in [0, 1] (default 1/d)");
+    }
+    if (hMin_ <= 0 || hMax_ < hMin_) fail("need 0 < hMin <= hMax");
+    if (h0_ < 0) fail("h0 must be positive (or absent: weights on the previous h)");
+    if (interval_ < 1) fail("interval must be >= 1 (steps between adaptations)");
+
+    const word which = dict.getOrDefault<word>("nodes", "critical");
+    if (which != "critical" && which != "all")
+    {
+        FatalIOErrorInFunction(dict)
+            << "nodes " << which << ": valid choices are critical (end, split,"
+            << " merge) and all" << exit(FatalIOError);
+    }
+
+    fileName dir =
+        dict.getOrDefault<fileName>("surfaceDir", "<constant>/triSurface");
+    dir.expand();
+    skeleton_.reset
+    (
+        new skeleton(skeletonModel::New(dict.subDict("skeleton"), dir)->extract())
+    );
+    DynamicList<label> taken;
+    forAll(skeleton_->nodes(), c)
+    {
+        const bool critical =
+            skeleton_->nodes()[c].type != skeleton::nodeType::regular;
+        if ((which == "all" || critical) && skeleton_->nodes()[c].contours.size())
+        {
+            taken.append(c);
+        }
+    }
+    nodes_.transfer(taken);
+    if (nodes_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "the skeleton has no " << which << " node with a contour"
+            << " (a pathLine has none): contour weights need a surface"
+            << exit(FatalIOError);
+    }
+    Info<< "    " << type() << ": " << nodes_.size() << " contour nodes of "
+        << skeleton_->size() << endl;
+}
+
+
+Foam::smoothingLengthModels::contourDensity::contourDensity
+(
+    const dictionary& dict
+)
+:
+    contourDensity(dict, true)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::scalarField>
+Foam::smoothingLengthModels::contourDensity::contourWeights
+(
+    const skeleton& target,
+    const labelList& nodes,
+    const sphFluidState& s,
+    const sphKernelTable& W
+)
+{
+    const label n = s.size();
+    tmp<scalarField> tw(new scalarField(n, 1));
+    scalarField& w = tw.ref();
+    scalarField reach(n, Zero);
+    vector normal(Zero);
+    if (s.emptyDir >= 0) normal[s.emptyDir] = 1;
+
+    for (const label c : nodes)
+    {
+        const point& xc = target.nodes()[c].position;
+
+        // The control particle: nearest to the node
+        label nearest = -1;
+        scalar d2 = VGREAT;
+        forAll(s.x, i)
+        {
+            const scalar r2 = magSqr(s.x[i] - xc);
+            if (r2 < d2) { d2 = r2; nearest = i; }
+        }
+        if (nearest < 0) continue;
+        const scalar hc = s.h[nearest];
+        const scalar wc = target.contourWeight(c, W.kappa*hc, 16, normal);
+        const scalar W0 = W.W(0, hc);
+        forAll(s.x, i)
+        {
+            const scalar b = W.W(mag(s.x[i] - xc), hc)/W0;
+            if (b > reach[i])
+            {
+                reach[i] = b;
+                w[i] = b*wc + (1 - b);
+            }
+        }
+    }
+    return tw;
+}
+
+
+void Foam::smoothingLengthModels::contourDensity::initialise(sphFluidState& s)
+{
+    if (epsilon_ < 0) epsilon_ = 1.0/s.nDim;
+    calls_ = 0;
+}
+
+
+bool Foam::smoothingLengthModels::contourDensity::correct
+(
+    sphFluidState& s,
+    const sphKernelTable& W,
+    const densityFunction& density
+)
+{
+    if (calls_++ % interval_) return false;
+
+    // The seed: the densities of the previous step at the previous h (the
+    // first call sums its own: the particles' density is not a summation
+    // yet). With h0: a pilot at h0, as AKDE, so a short h cannot raise its
+    // own density (the self term, m W(0, h) ~ h^-d) and shorten itself more
+    if (h0_ > 0) s.h = h0_;
+    tmp<scalarField> trho;
+    if (epsilon_ > 0)
+    {
+        trho =
+            calls_ == 1 || h0_ > 0
+          ? density(selector(), nullptr)
+          : tmp<scalarField>(s.rho);
+    }
+    const tmp<scalarField> wc = contourWeights(*skeleton_, nodes_, s, W);
+    scalarField h(s.h*wc());
+    if (epsilon_ > 0)
+    {
+        h *= adaptiveDensity::lambda(trho(), epsilon_, mean_, 0);
+    }
+    s.h = min(max(h, hMin_), hMax_);
+    return true;
+}
+
+
+// ************************************************************************* //
