@@ -13,3 +13,8 @@ const scalar maxDeltaT =
     );
 const label reportInterval =
     runTime.controlDict().getOrDefault<label>("reportInterval", 1);
+
+// A step at or below minDeltaT (or not a number) means the run has become
+// unstable: stop with the last written time as the last good state
+const scalar minDeltaT =
+    runTime.controlDict().getOrDefault<scalar>("minDeltaT", 0);

@@ -7,7 +7,9 @@ Description
     controlDict, constant/g and constant/<cloud>Properties, evolves the
     cloud with an adaptive time step (capped by maxDeltaT, adjusted to hit
     write times) and writes the cloud, optionally with its fields sampled
-    on the mesh, at write times. Restarts from any written time.
+    on the mesh, at write times. Restarts from any written time. A step
+    at or below the controlDict's minDeltaT (default 0), or not a number,
+    stops the run with a FatalIOError: nothing unstable is written.
 
 Usage
     sphFoam [-cloud name]
@@ -41,7 +43,18 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
-        runTime.setDeltaT(min(cloud.maxDeltaT(), maxDeltaT));
+        const scalar dt = min(cloud.maxDeltaT(), maxDeltaT);
+        if (!(dt > minDeltaT))
+        {
+            FatalIOErrorInFunction(runTime.controlDict())
+                << "time step " << dt << " at t = " << runTime.timeName()
+                << " is not above minDeltaT " << minDeltaT << ": the run has"
+                << " become unstable (max(rho/rho0-1) = "
+                << cloud.maxDensityError() << ", KE = "
+                << cloud.kineticEnergy() << "). The last written time holds"
+                << " the last good state." << exit(FatalIOError);
+        }
+        runTime.setDeltaT(dt);
         ++runTime;
         ++step;
 
