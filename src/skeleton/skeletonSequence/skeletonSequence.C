@@ -14,15 +14,11 @@ Foam::skeletonSequence::skeletonSequence
             << "frames: give at least one { time ...; surface ...; }"
             << exit(FatalIOError);
     }
+    // Every time checked before any surface is read
     times_.setSize(frameDicts.size());
-    frames_.setSize(frameDicts.size());
     forAll(frameDicts, i)
     {
-        dictionary frameDict(dict);
-        frameDict.remove("frames");
-        frameDict.merge(frameDicts[i]);
-        frameDict.name() = dict.name() + "/frames/" + Foam::name(i);
-        times_[i] = frameDict.get<scalar>("time");
+        times_[i] = frameDicts[i].get<scalar>("time");
         if (i > 0 && times_[i] <= times_[i - 1])
         {
             FatalIOErrorInFunction(dict)
@@ -30,6 +26,14 @@ Foam::skeletonSequence::skeletonSequence
                 << times_[i] << " after " << times_[i - 1]
                 << exit(FatalIOError);
         }
+    }
+    frames_.setSize(frameDicts.size());
+    forAll(frameDicts, i)
+    {
+        dictionary frameDict(dict);
+        frameDict.remove("frames");
+        frameDict.merge(frameDicts[i]);
+        frameDict.name() = dict.name() + "/frames/" + Foam::name(i);
         frames_.set(i, new skeleton(skeletonModel::New(frameDict, surfaceDir)->extract()));
     }
 }

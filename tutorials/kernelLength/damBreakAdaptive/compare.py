@@ -1,6 +1,5 @@
 """Dam break with each smoothing-length model: front accuracy, cost, and
 the surge's thin tip. Usage: compare.py CASES_DIR (cases/<model>)."""
-import csv
 import os
 import sys
 
@@ -14,14 +13,16 @@ root = os.environ['SPH_PROJECT_DIR']
 sys.path.insert(0, os.path.join(root, 'tutorials', 'damBreak', 'scripts'))
 sys.path.insert(0, os.path.join(root, 'etc', 'python'))
 import compareFronts as cf  # noqa: E402
-from foamio import time_dirs, read_positions, read_cloud_field  # noqa: E402
+from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
 
 cases = sys.argv[1]
 eT, eZ = cf.read_experiment()[cf.PRIMARY]
 L, tmax = cf.TANKS['tank4a']
 rows = []
-for model in ('fixed', 'adaptive', 'gated'):
+for model in ('fixed', 'adaptive', 'gated', 'gradH', 'contourDensityH0'):
     case = os.path.join(cases, model)
+    if not os.path.isdir(case):
+        continue
     T, Z = cf.read_front(case)
     raw, aligned, _ = cf.rms_errors(T, Z, eT, eZ, L - 0.1, tmax)
     # The thin tip: particles within a/4 of the front, at each write
@@ -40,15 +41,11 @@ for model in ('fixed', 'adaptive', 'gated'):
                      tip_particles=int(np.median(tip[tip[:, 0] > 0.05, 1])),
                      tip_h=float(np.nanmedian(tip[tip[:, 0] > 0.05, 2])), tip=tip))
 
-with open('results.csv', 'w', newline='') as f:
-    w = csv.writer(f)
-    cols = ['model', 'wall_s', 'raw_rms', 'aligned_rms', 'tip_particles', 'tip_h']
-    w.writerow(cols)
-    for r in rows:
-        w.writerow([r[c] if isinstance(r[c], str) else f'{r[c]:.5g}' for c in cols])
-print(f"{'model':>9} {'wall s':>8} {'raw RMS':>8} {'aligned':>8} {'tip particles':>14} {'tip mean h':>11}")
+cols = ['model', 'wall_s', 'raw_rms', 'aligned_rms', 'tip_particles', 'tip_h']
+write_csv('results.csv', rows, cols, 5)
+print(f"{'model':>16} {'wall s':>8} {'raw RMS':>8} {'aligned':>8} {'tip particles':>14} {'tip mean h':>11}")
 for r in rows:
-    print(f"{r['model']:>9} {r['wall_s']:8.1f} {r['raw_rms']:8.3f} {r['aligned_rms']:8.3f} "
+    print(f"{r['model']:>16} {r['wall_s']:8.1f} {r['raw_rms']:8.3f} {r['aligned_rms']:8.3f} "
           f"{r['tip_particles']:14d} {r['tip_h']:11.5f}")
 
 fig, axes = plt.subplots(1, 2, figsize=(10, 4))

@@ -22,25 +22,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
+from analysis import clusters  # noqa: E402
 
 runs, dx = sys.argv[1], float(sys.argv[2])
 NDENSE, U0, LINK = 40, 1.0, 3.5*dx
-
-
-def clusters(x):
-    """Connected pieces with links shorter than LINK (union-find)."""
-    n = len(x)
-    parent = list(range(n))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-    d = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2)
-    for i, j in zip(*np.nonzero(np.triu(d < LINK, 1))):
-        parent[find(i)] = find(j)
-    return len({find(i) for i in range(n)})
 
 
 rows, final = [], {}
@@ -61,7 +46,7 @@ for model in models:
         xs = x[sparse]
         ds = np.linalg.norm(xs[:, None] - xs[None], axis=2)
         nbr = ((ds < 2*h[sparse][:, None]).sum(axis=1) - 1).mean()
-        r = dict(model=model, time=t, clusters=clusters(x),
+        r = dict(model=model, time=t, clusters=clusters(x, LINK),
                  drag=U[sparse, 0].mean()/U0,
                  gap=np.linalg.norm(x[dense].mean(0) - xs.mean(0)),
                  nbrSparse=nbr, hSparse=h[sparse].mean()/dx, hDense=h[dense].mean()/dx)

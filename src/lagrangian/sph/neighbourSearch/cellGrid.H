@@ -83,10 +83,12 @@ public:
 
     label nCells() const { return n_[0]*n_[1]*n_[2]; }
 
-    //- Cells a query of the given radius must scan on each side
+    //- Cells a query of the given radius must scan on each side (a radius
+    //  of exactly n cells, as the support the grid was sized for, is n
+    //  even after rounding: not n + 1, which would scan 7^d for 5^d cells)
     label reach(const scalar radius) const
     {
-        return max(label(1), label(std::ceil(radius*invCellSize_)));
+        return max(label(1), label(std::ceil(radius*invCellSize_*(1 - 1e-9))));
     }
 
     //- Bin points; returns order with sorted[k] = x[order[k]]. The caller

@@ -108,6 +108,7 @@ Foam::sphCloud::sphCloud
     boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
     smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
     integrator_ = sphIntegrator::New(dict_.subDict("integrator"));
+    control_ = controlModel::New(dict_, mesh.time().path()/mesh.time().constant()/"triSurface");
     walls_.reset
     (
         new wallReflection
@@ -146,6 +147,29 @@ Foam::sphCloud::sphCloud
             gAverage(state_.m), eos_->rho0(), gAverage(state_.h)
         );
     boundary_->initialise(state_, *W_, dx, eos_->rho0());
+
+    if (control_->active())
+    {
+        // A restart takes the control particles' origins from their cloud
+        IOField<vector> origins
+        (
+            IOobject
+            (
+                cloudName + "ControlOrigins",
+                mesh.time().timeName(),
+                "uniform",
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::NO_WRITE
+            ),
+            pointField()
+        );
+        control_->initialise(state_, mesh.time().value(), origins);
+        Info<< "    control " << control_->type() << ": "
+            << control_->positions().size() << " control particles, "
+            << controlModel::interpretationNames[control_->form()]
+            << (origins.size() ? " (origins read back)" : "") << endl;
+    }
 
     // Accelerations are part of the state: recompute only at a fresh start
     // (a restart reads the ones written, so it continues bit for bit)
@@ -269,6 +293,7 @@ void Foam::sphCloud::updateNeighbours(const bool force)
 }
 
 
+template<bool Own, bool Derivative>
 Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
 (
     const bool pairGradients,
@@ -282,10 +307,8 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
     const label n = s.size();
     if (pairGradients) state_.gradW.setSize(s.fluidNbr.nPairs());
     DynamicList<scalar>& gradW = state_.gradW;
-    if (dRhodh) dRhodh->setSize(n, Zero);
+    if (Derivative) dRhodh->setSize(n, Zero);
 
-    // The conservative form gathers with the particle's own h
-    const bool own = smoothingLength_->conservative();
     tmp<scalarField> trho(new scalarField(s.size(), Zero));
     scalarField& rho = trho.ref();
     #pragma omp parallel for schedule(dynamic, 256)
@@ -294,27 +317,48 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
         if (select && !select(i)) continue;
         const scalar hi = s.h[i];
         scalar sum = s.m[i]*W.W(0, hi);
-        scalar dsum = dRhodh ? s.m[i]*W.dWdh(0, hi) : 0;
+        scalar dsum = Derivative ? s.m[i]*W.dWdh(0, hi) : 0;
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
             const label j = s.fluidNbr[k];
             const scalar r = mag(s.x[i] - s.x[j]);
-            const scalar hj = own ? hi : s.h[j];
+            const scalar hj = Own ? hi : s.h[j];
             sum += s.m[j]*W.W(r, hi, hj);
-            if (dRhodh) dsum += s.m[j]*W.dWdh(r, hi);
+            if (Derivative) dsum += s.m[j]*W.dWdh(r, hi);
             if (pairGradients)
             {
                 gradW[k] = r > VSMALL ? W.dWdr(r, hi, hj)/r : 0;
             }
         }
         rho[i] = sum;
-        if (dRhodh) (*dRhodh)[i] = dsum;
+        if (Derivative) (*dRhodh)[i] = dsum;
     }
     if (walls && boundary_->active())
     {
         boundary_->addDensity(state_, W, rho);
     }
     return trho;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
+(
+    const bool pairGradients,
+    const bool walls,
+    const std::function<bool(label)>& select,
+    scalarField* dRhodh
+)
+{
+    // Compile-time forms: the plain sum stays as lean as it can be. The
+    // conservative form gathers with the particle's own h
+    if (smoothingLength_->conservative())
+    {
+        return
+            dRhodh
+          ? densitySum<true, true>(pairGradients, walls, select, dRhodh)
+          : densitySum<true, false>(pairGradients, walls, select, dRhodh);
+    }
+    return densitySum<false, false>(pairGradients, walls, select, dRhodh);
 }
 
 
@@ -372,23 +416,20 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
             const label j = s.fluidNbr[k];
             const vector rij = xi - s.x[j];
 
-            // (dW/dr)/r: the pair's symmetrised one, or with grad-h the
-            // mean of W(h_i)'s (stored) and W(h_j)'s for the viscous terms
+            // (dW/dr)/r: the pair's symmetrised one; with grad-h W(h_i)'s
+            // (stored) and W(h_j)'s in the pressure term, their mean in
+            // the viscous terms
             scalar g = s.gradW[k];
-            scalar gj = 0;
-            if (GradH)
+            if constexpr (GradH)
             {
                 const scalar r = mag(rij);
-                gj = r > VSMALL ? W.dWdr(r, s.h[j])/r : 0;
+                const scalar gj = r > VSMALL ? W.dWdr(r, s.h[j])/r : 0;
+                ai -= s.m[j]*(pOverRho2[i]*g + pOverRho2[j]*gj)*rij;
+                g = 0.5*(g + gj);
             }
 
             // Factor of -m_j grad W_ij: pressure (monaghan conserves
             // momentum; mueller2003 is the seed's eq. 2.14 over rho_i)
-            vector aij =
-                GradH
-              ? (pOverRho2[i]*g + pOverRho2[j]*gj)*rij
-              : vector::zero;
-            if (GradH) g = 0.5*(g + gj);
             scalar f =
                 GradH ? 0
               : P == pressureGradientForm::monaghan
@@ -412,7 +453,7 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
                        *vij;
                 }
             }
-            ai -= s.m[j]*(f*g*rij + aij);
+            ai -= s.m[j]*f*g*rij;
         }
         state_.a[i] += ai;
     }
@@ -500,6 +541,15 @@ void Foam::sphCloud::computeAccelerations()
     {
         boundary_->addAcceleration(state_, *W_, state_.a);
     }
+    if
+    (
+        control_->active()
+     && control_->form() == controlModel::interpretation::force
+    )
+    {
+        control_->move(mesh_.time().value());
+        control_->addAccelerations(state_, *W_, grid_, eos_->rho0());
+    }
     if (state_.emptyDir >= 0)
     {
         state_.a.replace(state_.emptyDir, 0);
@@ -571,6 +621,17 @@ void Foam::sphCloud::evolve(const scalar dt)
 {
     integrator_->step(*this, dt);
 
+    if
+    (
+        control_->active()
+     && control_->form() == controlModel::interpretation::velocity
+    )
+    {
+        control_->move(mesh_.time().value());
+        control_->constrainVelocities(state_, *W_, grid_);
+        if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
+    }
+
     if (mesh_.time().value() <= dampingEndTime_)
     {
         state_.U *= exp(-dt/dampingTimeScale_);
@@ -580,6 +641,7 @@ void Foam::sphCloud::evolve(const scalar dt)
     {
         storeParticles();
         writeEulerian();
+        writeControl();
     }
 }
 

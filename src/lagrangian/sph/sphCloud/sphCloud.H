@@ -15,7 +15,8 @@ Description
     One step (computeAccelerations): sort the particles by grid cell,
     find neighbours, update h, sum density (fluid + boundary), pressure
     from the equation of state, then pressure, viscous, boundary and body
-    accelerations. With `density continuity;` the density is a state
+    accelerations, and control (`control { type ..; }`, controlModel.H:
+    forces here, or a velocity constraint after the step). With `density continuity;` the density is a state
     integrated with the positions in the drift instead (leapfrog on (x, rho)).
     An optional `damping` dictionary settles a scene at rest first.
     `kernelSymmetrisation meanLength|meanKernel;` chooses how pairs with
@@ -45,6 +46,7 @@ SourceFiles
 #include "boundaryModel.H"
 #include "smoothingLengthModel.H"
 #include "sphIntegrator.H"
+#include "controlModel.H"
 #include "wallReflection.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
@@ -87,6 +89,7 @@ private:
     autoPtr<boundaryModel> boundary_;
     autoPtr<smoothingLengthModel> smoothingLength_;
     autoPtr<sphIntegrator> integrator_;
+    autoPtr<controlModel> control_;
     autoPtr<wallReflection> walls_;
 
     //- Cell search with face planes (cheap, exact for convex cells); the
@@ -138,6 +141,17 @@ private:
             scalarField* dRhodh = nullptr
         );
 
+        //- Its forms: Own, each particle's own h (gradH); Derivative,
+        //  also sum_j m_j dW(r_ij, h_i)/dh_i into dRhodh
+        template<bool Own, bool Derivative>
+        tmp<scalarField> densitySum
+        (
+            const bool pairGradients,
+            const bool walls,
+            const std::function<bool(label)>& select,
+            scalarField* dRhodh
+        );
+
         //- Pair kernel gradients and, for summation, the density
         void computeDensity();
 
@@ -186,6 +200,7 @@ public:
         const sphKernelTable& kernelTable() const { return *W_; }
         const equationOfState& eos() const { return *eos_; }
         const IOdictionary& dict() const { return dict_; }
+        const controlModel& control() const { return *control_; }
         label nDim() const { return state_.nDim; }
         label nLost() const { return nLost_; }
         label nListBuilds() const { return nListBuilds_; }
@@ -234,6 +249,11 @@ public:
 
         //- Write alpha.sph, U.sph and p.sph on the mesh if asked
         void writeEulerian() const;
+
+        //- Write the control particles as the cloud <name>Control
+        //  (positions, U, h) and their starting points as
+        //  uniform/<name>ControlOrigins, if there is control
+        void writeControl() const;
 };
 
 } // End namespace Foam

@@ -3,6 +3,7 @@
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "tetIndices.H"
+#include "passiveParticleCloud.H"
 
 Foam::label Foam::sphCloud::findCell(const point& p) const
 {
@@ -151,4 +152,54 @@ void Foam::sphCloud::writeEulerian() const
     talpha().write();
     tU().write();
     tp().write();
+}
+
+
+void Foam::sphCloud::writeControl() const
+{
+    if (!control_->active()) return;
+
+    const controlModel& c = *control_;
+    passiveParticleCloud cloud(mesh_, name() + "Control", IDLList<passiveParticle>());
+    DynamicList<label> in;
+    forAll(c.positions(), k)
+    {
+        const label celli = findCell(c.positions()[k]);
+        if (celli < 0) continue;
+        cloud.addParticle(new passiveParticle(mesh_, c.positions()[k], celli));
+        in.append(k);
+    }
+    if (in.size() < c.positions().size())
+    {
+        WarningInFunction
+            << c.positions().size() - in.size() << " control particles outside"
+            << " the mesh at time " << mesh_.time().timeName()
+            << " are not written (a restart will not have them)" << endl;
+    }
+    auto write = [&](const word& field, const auto& values)
+    {
+        using T = typename std::decay<decltype(values[0])>::type;
+        IOField<T> f(cloud.fieldIOobject(field, IOobject::NO_READ), Field<T>(values, in));
+        f.write();
+    };
+    cloud.write();
+    write("U", c.velocities());
+    write("h", c.lengths());
+
+    // The starting points (one per first-frame node or path particle, not
+    // per track), for a restart: in uniform, apart from the cloud's fields
+    IOField<vector> origins
+    (
+        IOobject
+        (
+            name() + "ControlOrigins",
+            mesh_.time().timeName(),
+            "uniform",
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        c.origins()
+    );
+    origins.write();
 }

@@ -1,0 +1,160 @@
+/*---------------------------------------------------------------------------*\
+Application
+    targetMetrics
+
+Description
+    How well a controlled cloud takes its key-frame targets, at every
+    selected time: the target is the first frame of system/targetMetricsDict
+    whose time is not before the time (after the last frame, the last):
+
+        cloud   sph;
+        frames  ({ time 1; surface sphere.stl; } { time 2; surface torus.stl; });
+        rho0    1000;
+
+    Per time: the fraction of the fluid inside the target (targetSurface's
+    CGAL inside test), the mean distance of the fluid to the target (0 for
+    a particle inside), the coverage (the fraction of sample points inside the target,
+    on a lattice at the fluid's mean spacing in the run's plane, with a
+    fluid particle within that spacing), the largest compression
+    max(rho/rho0 - 1) and the kinetic energy. Prints a table and writes
+    postProcessing/targetMetrics/<cloud>.dat.
+
+Usage
+    targetMetrics [-time ranges]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "targetSurface.H"
+#include "timeSelector.H"
+#include "OFstream.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote("Fraction inside, distance and coverage of key-frame targets");
+    timeSelector::addOptions();
+    #include "setRootCase.H"
+    #include "createTime.H"
+    instantList times = timeSelector::select0(runTime, args);
+    #include "createMesh.H"
+
+    const IOdictionary dict
+    (
+        IOobject
+        (
+            "targetMetricsDict", runTime.system(), mesh,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
+    );
+    const word cloudName(dict.getOrDefault<word>("cloud", "sph"));
+    const scalar rho0 = dict.get<scalar>("rho0");
+    const List<dictionary> frameDicts(dict.lookup("frames"));
+    if (frameDicts.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "frames: give at least one { time ..; surface ..; }" << exit(FatalIOError);
+    }
+    scalarList frameTime(frameDicts.size());
+    PtrList<targetSurface> target(frameDicts.size());
+    forAll(frameDicts, f)
+    {
+        frameTime[f] = frameDicts[f].get<scalar>("time");
+        if (f && frameTime[f] <= frameTime[f - 1])
+        {
+            FatalIOErrorInFunction(dict)
+                << "frames: times must increase" << exit(FatalIOError);
+        }
+    }
+    forAll(frameDicts, f)
+    {
+        target.set
+        (
+            f,
+            new targetSurface
+            (
+                runTime.path()/runTime.constant()/"triSurface"
+               /frameDicts[f].get<fileName>("surface"),
+                frameDicts[f], "surface"
+            )
+        );
+    }
+
+    // The run's plane (2D: the empty direction is held at mid-plane)
+    label emptyDir = -1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mesh.solutionD()[d] < 0) emptyDir = d;
+    }
+    const scalar zMid =
+        emptyDir >= 0 ? 0.5*(mesh.bounds().min()[emptyDir] + mesh.bounds().max()[emptyDir]) : 0;
+
+    mkDir(runTime.path()/"postProcessing"/"targetMetrics");
+    OFstream out(runTime.path()/"postProcessing"/"targetMetrics"/(cloudName + ".dat"));
+    out << "# time frame inside meanDistance coverage densityError KE" << nl;
+    Info<< "    time  frame  inside  distance  coverage  rho error        KE" << nl;
+
+    for (const instant& inst : times)
+    {
+        runTime.setTime(inst, 0);
+        passiveParticleCloud cloud(mesh, cloudName);
+        if (!cloud.size()) continue;
+        const IOField<scalar> rho(cloud.fieldIOobject("rho", IOobject::MUST_READ));
+        const IOField<scalar> m(cloud.fieldIOobject("mass", IOobject::MUST_READ));
+        const IOField<vector> U(cloud.fieldIOobject("U", IOobject::MUST_READ));
+
+        label f = 0;
+        while (f + 1 < frameTime.size() && frameTime[f] < inst.value() - SMALL) ++f;
+        const targetSurface& S = target[f];
+
+        pointField x(cloud.size());
+        label i = 0;
+        for (const passiveParticle& p : cloud) x[i++] = p.position();
+
+        label nInside = 0, nOut = 0;
+        scalar dOut = 0;
+        forAll(x, k)
+        {
+            if (S.inside(x[k])) { ++nInside; }
+            else { ++nOut; dOut += mag(S.signedDistance(x[k])); }
+        }
+
+        // Coverage: lattice points inside the target at the fluid's spacing
+        const label nD = emptyDir >= 0 ? 2 : 3;
+        const scalar spacing = Foam::pow(average(m/rho), 1.0/nD);
+        const boundBox bb = S.bounds();
+        label nSample = 0, nCovered = 0;
+        for (scalar a = bb.min().x(); a <= bb.max().x(); a += spacing)
+        for (scalar b = bb.min().y(); b <= bb.max().y(); b += spacing)
+        for (scalar c = (emptyDir == 2 ? zMid : bb.min().z()); c <= (emptyDir == 2 ? zMid : bb.max().z()); c += spacing)
+        {
+            const point p(a, b, c);
+            if (!S.inside(p)) continue;
+            ++nSample;
+            for (const point& q : x)
+            {
+                if (magSqr(q - p) < sqr(spacing)) { ++nCovered; break; }
+            }
+        }
+
+        scalar err = 0, ke = 0;
+        forAll(rho, k)
+        {
+            err = max(err, rho[k]/rho0 - 1);
+            ke += 0.5*m[k]*magSqr(U[k]);
+        }
+        const scalar inside = scalar(nInside)/x.size();
+        const scalar dist = nOut ? dOut/x.size() : 0;
+        const scalar coverage = nSample ? scalar(nCovered)/nSample : 0;
+        out << inst.value() << ' ' << f << ' ' << inside << ' ' << dist << ' '
+            << coverage << ' ' << err << ' ' << ke << nl;
+        Info<< "  " << inst.name() << "  " << f << "  " << inside << "  " << dist
+            << "  " << coverage << "  " << err << "  " << ke << nl;
+    }
+    Info<< nl << "Wrote " << out.name() << nl << "End" << nl << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //

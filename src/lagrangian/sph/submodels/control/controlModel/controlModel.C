@@ -1,0 +1,230 @@
+#include "controlModel.H"
+#include "selectModel.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(controlModel, 0);
+    defineRunTimeSelectionTable(controlModel, dictionary);
+}
+
+const Foam::Enum<Foam::controlModel::interpretation>
+Foam::controlModel::interpretationNames
+({
+    { interpretation::force, "force" },
+    { interpretation::velocity, "velocity" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::controlModel::controlModel(const dictionary& dict, const fileName&)
+:
+    dict_(dict),
+    interpretation_
+    (
+        interpretationNames.getOrDefault
+        (
+            "interpretation", dict, interpretation::force
+        )
+    ),
+    attraction_(dict.getOrDefault<scalar>("attraction", 0)),
+    velocityGain_(dict.getOrDefault<scalar>("velocityGain", 0)),
+    strength_(dict.getOrDefault<scalar>("strength", 0)),
+    coverage_(dict.getOrDefault<bool>("coverage", true)),
+    coarse_(dict.getOrDefault<bool>("coarse", false))
+{
+    if (attraction_ < 0 || velocityGain_ < 0 || strength_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "attraction, velocityGain and strength must be >= 0"
+            << exit(FatalIOError);
+    }
+    if (dict.found("h") && dict.get<scalar>("h") <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "h (the control kernel length) must be positive"
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::autoPtr<Foam::controlModel> Foam::controlModel::New
+(
+    const dictionary& cloudDict,
+    const fileName& surfaceDir
+)
+{
+    dictionary none;
+    none.add("type", "none");
+    return selectModel<controlModel>
+    (
+        cloudDict.found("control") ? cloudDict.subDict("control") : none,
+        "control",
+        surfaceDir
+    );
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::labelList Foam::controlModel::nearestParticles
+(
+    const sphFluidState& s,
+    const pointField& p
+)
+{
+    labelList nearest(p.size(), -1);
+    forAll(p, c)
+    {
+        scalar d2 = VGREAT;
+        forAll(s.x, i)
+        {
+            const scalar r2 = magSqr(s.x[i] - p[c]);
+            if (r2 < d2) { d2 = r2; nearest[c] = i; }
+        }
+    }
+    return nearest;
+}
+
+
+void Foam::controlModel::startAt(const sphFluidState& s, const pointField& p)
+{
+    const labelList nearest = nearestParticles(s, p);
+    origin_.setSize(p.size());
+    forAll(p, c) origin_[c] = s.x[nearest[c]];
+    h_.setSize(p.size(), dict_.getOrDefault<scalar>("h", 2*average(s.h)));
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::controlModel::smoothedVelocity
+(
+    const sphFluidState& s,
+    const sphKernelTable& W
+) const
+{
+    const label n = s.size();
+    tmp<vectorField> tv(new vectorField(n));
+    vectorField& v = tv.ref();
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar wSum = s.m[i]/s.rho[i]*W.W(0, s.h[i]);
+        vector vSum = wSum*s.U[i];
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const label j = s.fluidNbr[k];
+            const scalar w = s.m[j]/s.rho[j]*W.W(mag(s.x[i] - s.x[j]), s.h[i], s.h[j]);
+            wSum += w;
+            vSum += w*s.U[j];
+        }
+        v[i] = vSum/wSum;
+    }
+    return tv;
+}
+
+
+template<class Visit>
+void Foam::controlModel::forEachWeight
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    const cellGrid& grid,
+    const Visit& visit
+) const
+{
+    // The grid was sorted when the lists were built; particles have moved
+    // less than the lists' skin since
+    const scalar margin = (s.listKappa - W.kappa)*max(s.h);
+    forAll(x_, c)
+    {
+        const point& xc = x_[c];
+        const scalar hc = h_[c];
+        const scalar W0 = W.W(0, hc);
+        grid.forEachNear
+        (
+            xc,
+            grid.reach(W.kappa*hc + margin),
+            [&](const label i)
+            {
+                const scalar w = W.W(mag(s.x[i] - xc), hc)/W0;
+                if (w > 0) visit(c, i, w);
+            }
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::controlModel::addAccelerations
+(
+    sphFluidState& s,
+    const sphKernelTable& W,
+    const cellGrid& grid,
+    const scalar rho0
+) const
+{
+    // Coverage of each control particle by the fluid
+    scalarField k(x_.size(), 1);
+    if (coverage_ && attraction_ > 0)
+    {
+        scalarField rhoC(x_.size(), Zero);
+        forEachWeight
+        (
+            s, W, grid,
+            [&](const label c, const label i, const scalar w)
+            {
+                rhoC[c] += s.m[i]*w*W.W(0, h_[c]);
+            }
+        );
+        k = 1 - min(rhoC/rho0, scalar(1));
+    }
+    tmp<vectorField> tv;
+    if (coarse_ && velocityGain_ > 0) tv = smoothedVelocity(s, W);
+    const vectorField& v = coarse_ && velocityGain_ > 0 ? tv() : s.U;
+    forEachWeight
+    (
+        s, W, grid,
+        [&](const label c, const label i, const scalar w)
+        {
+            const vector d = x_[c] - s.x[i];
+            const scalar r = mag(d);
+            if (r > VSMALL) s.a[i] += attraction_*k[c]*w*d/r;
+            s.a[i] += velocityGain_*w*(U_[c] - v[i]);
+        }
+    );
+}
+
+
+void Foam::controlModel::constrainVelocities
+(
+    sphFluidState& s,
+    const sphKernelTable& W,
+    const cellGrid& grid
+) const
+{
+    const label n = s.size();
+    scalarField wSum(n, Zero);
+    vectorField wU(n, Zero);
+    forEachWeight
+    (
+        s, W, grid,
+        [&](const label c, const label i, const scalar w)
+        {
+            wSum[i] += w;
+            wU[i] += w*U_[c];
+        }
+    );
+    tmp<vectorField> tv;
+    if (coarse_) tv = smoothedVelocity(s, W);
+    for (label i = 0; i < n; ++i)
+    {
+        if (wSum[i] <= 0) continue;
+        const scalar si = min(strength_*wSum[i], scalar(1));
+        const vector vbar = wU[i]/wSum[i];
+        s.U[i] += si*(vbar - (coarse_ ? tv()[i] : s.U[i]));
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,185 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::controlModel
+
+Description
+    Base of the skeletal control models (METHOD.md section 3, seed 2.3 and
+    4.3), selected by `control { type <name>; }` in the cloud's dictionary
+    (absent: none, which costs nothing). A derived model chooses the
+    control particles and says where they are and how fast they move at
+    time t; this class applies them to the fluid, one mechanism for all:
+
+        w_ic = W(|x_i - x_c|, h_c)/W(0, h_c)          (normalised weights)
+      force (`interpretation force`), added to the accelerations:
+        a_i += alpha sum_c k_c w_ic (x_c - x_i)/|x_c - x_i|
+             + beta  sum_c w_ic (v_c - v_i)
+        with k_c = 1 - min(1, rho_c/rho0) when `coverage yes` (Thuerey et
+        al. 2006: a control particle already filled with fluid pulls no
+        more), rho_c = sum_i m_i W(|x_i - x_c|, h_c); else k_c = 1;
+      velocity (`interpretation velocity`), after each step:
+        v_i <- (1 - s_i) v_i + s_i vbar_i,
+        s_i = min(1, strength sum_c w_ic),  vbar_i = sum_c w_ic v_c / sum_c w_ic.
+    `coarse yes` puts the kernel-smoothed velocity (Shepard, over the
+    fluid neighbours) in place of v_i in both, so control steers the coarse
+    flow and the small-scale motion v_i - vsmooth_i survives.
+
+    Control particles are not fluid: they carry no mass and take no part
+    in the SPH sums, so control changes the fluid only through the terms
+    above (and `none` leaves a run bit for bit as it was). Each starts at
+    the fluid particle nearest to its model's first target point (seed
+    4.3); its kernel length h_c is `h` (default twice the fluid's mean h
+    at the start). They are written as a second cloud, `<cloud>Control`
+    (positions, U, h), which ParaView shows with the fluid, and their
+    starting points as <time>/uniform/<cloud>ControlOrigins, which a
+    restart reads back.
+
+        control
+        {
+            type            pathLine;   // none pathLine keyFrame
+            interpretation  force;      // force velocity
+            attraction      20;         // alpha [m/s^2]
+            velocityGain    10;         // beta [1/s]
+            strength        0.5;        // velocity: s scale
+            coverage        yes;
+            coarse          no;
+            h               0.01;       // control kernel length
+        }
+
+SourceFiles
+    controlModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef controlModel_H
+#define controlModel_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+#include "Enum.H"
+#include "sphFluidState.H"
+#include "sphKernelTable.H"
+#include "cellGrid.H"
+
+namespace Foam
+{
+
+class controlModel
+{
+public:
+
+    enum class interpretation { force, velocity };
+    static const Enum<interpretation> interpretationNames;
+
+protected:
+
+    const dictionary dict_;
+    const interpretation interpretation_;
+    const scalar attraction_;
+    const scalar velocityGain_;
+    const scalar strength_;
+    const bool coverage_;
+    const bool coarse_;
+
+    //- Control particles: origin (where each started), position,
+    //  velocity, kernel length
+    pointField origin_;
+    pointField x_;
+    vectorField U_;
+    scalarField h_;
+
+    //- The fluid particle nearest to each point (brute force: few points)
+    static labelList nearestParticles(const sphFluidState& s, const pointField& p);
+
+    //- Set origins from the fluid particles nearest to p (h from the
+    //  dictionary, or twice the fluid's mean h)
+    void startAt(const sphFluidState& s, const pointField& p);
+
+    //- Fluid velocity smoothed by the kernel (Shepard), for `coarse`
+    tmp<vectorField> smoothedVelocity
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W
+    ) const;
+
+    //- For each control particle, visit (i, w_ic) of every fluid particle
+    //  within its support
+    template<class Visit>
+    void forEachWeight
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const cellGrid& grid,
+        const Visit& visit
+    ) const;
+
+public:
+
+    TypeName("controlModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        controlModel,
+        dictionary,
+        (const dictionary& dict, const fileName& surfaceDir),
+        (dict, surfaceDir)
+    );
+
+    controlModel(const dictionary& dict, const fileName& surfaceDir);
+
+    //- From the cloud dictionary's `control` (absent: none)
+    static autoPtr<controlModel> New
+    (
+        const dictionary& cloudDict,
+        const fileName& surfaceDir
+    );
+
+    virtual ~controlModel() = default;
+
+    //- False for none: the cloud then skips every control call
+    virtual bool active() const { return true; }
+
+    //- Choose the control particles from the fluid at time t (a fresh
+    //  start), or take the origins read back (a restart)
+    virtual void initialise
+    (
+        const sphFluidState& s,
+        const scalar t,
+        const pointField& origins
+    ) = 0;
+
+    //- Positions and velocities of the control particles at time t
+    virtual void move(const scalar t) = 0;
+
+    // Access
+
+        const pointField& origins() const { return origin_; }
+        const pointField& positions() const { return x_; }
+        const vectorField& velocities() const { return U_; }
+        const scalarField& lengths() const { return h_; }
+        interpretation form() const { return interpretation_; }
+
+    // Application to the fluid
+
+        //- Force interpretation: add the control accelerations to s.a
+        void addAccelerations
+        (
+            sphFluidState& s,
+            const sphKernelTable& W,
+            const cellGrid& grid,
+            const scalar rho0
+        ) const;
+
+        //- Velocity interpretation: blend s.U towards the control
+        void constrainVelocities
+        (
+            sphFluidState& s,
+            const sphKernelTable& W,
+            const cellGrid& grid
+        ) const;
+};
+
+} // End namespace Foam
+
+#endif

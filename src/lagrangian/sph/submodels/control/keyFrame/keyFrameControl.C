@@ -1,0 +1,204 @@
+#include "keyFrameControl.H"
+#include "minCostAssignment.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace controlModels
+{
+    defineTypeNameAndDebug(keyFrame, 0);
+    addToRunTimeSelectionTable(controlModel, keyFrame, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::controlModels::keyFrame::keyFrame
+(
+    const dictionary& dict,
+    const fileName& surfaceDir
+)
+:
+    controlModel(dict, surfaceDir),
+    frames_(dict.subDict("target"), surfaceDir)
+{
+    if (frames_.size() < 2)
+    {
+        FatalIOErrorInFunction(dict.subDict("target"))
+            << "frames: key-frame control needs at least 2 frames, got "
+            << frames_.size() << exit(FatalIOError);
+    }
+    const word which = dict.getOrDefault<word>("nodes", "all");
+    if (which != "all" && which != "critical")
+    {
+        FatalIOErrorInFunction(dict)
+            << "nodes " << which << ": valid choices are all and critical"
+            << " (end, split, merge)" << exit(FatalIOError);
+    }
+    nodes_.setSize(frames_.size());
+    forAll(nodes_, f)
+    {
+        DynamicList<point> p;
+        for (const skeleton::node& nd : frames_.frame(f).nodes())
+        {
+            if (which == "all" || nd.type != skeleton::nodeType::regular)
+            {
+                p.append(nd.position);
+            }
+        }
+        if (p.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "frame " << f << " (time " << frames_.time(f) << ") has no "
+                << which << " node" << exit(FatalIOError);
+        }
+        nodes_[f].transfer(p);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::List<Foam::labelPair> Foam::controlModels::keyFrame::matchNodes
+(
+    const pointField& a,
+    const pointField& b
+)
+{
+    // Rows are the larger set; the smaller one's members repeat as columns,
+    // each repeat after the first costing `extra` (more than any matching),
+    // so every member of both sets is used
+    const bool merge = a.size() >= b.size();
+    const pointField& rows = merge ? a : b;
+    const pointField& cols = merge ? b : a;
+    const label nR = rows.size(), nC = cols.size();
+    const label copies = (nR + nC - 1)/nC;
+    scalar worst = 0;
+    for (const point& r : rows) for (const point& c : cols) worst = max(worst, magSqr(r - c));
+    const scalar extra = (worst + 1)*(nR + 1);
+    std::vector<std::vector<scalar>> cost(nR, std::vector<scalar>(nC*copies));
+    for (label r = 0; r < nR; ++r)
+    {
+        for (label c = 0; c < nC*copies; ++c)
+        {
+            cost[r][c] = magSqr(rows[r] - cols[c % nC]) + (c >= nC ? extra : 0);
+        }
+    }
+    const labelList col = minCostAssignment(cost);
+    List<labelPair> ij(nR);
+    forAll(ij, r)
+    {
+        const label c = col[r] % nC;
+        ij[r] = merge ? labelPair(r, c) : labelPair(c, r);
+    }
+    return ij;
+}
+
+
+Foam::List<Foam::controlModels::keyFrame::track>
+Foam::controlModels::keyFrame::match
+(
+    const pointField& a,
+    const scalarField& ha,
+    const label n
+) const
+{
+    const pointField& b = nodes_[n + 1];
+    const scalarField& hb = nodeH_[n + 1];
+    const List<labelPair> ij = matchNodes(a, b);
+    List<track> t(ij.size());
+    forAll(t, k)
+    {
+        const label i = ij[k].first(), j = ij[k].second();
+        t[k] = track{a[i], b[j], ha[i], hb[j]};
+    }
+    return t;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::controlModels::keyFrame::initialise
+(
+    const sphFluidState& s,
+    const scalar t,
+    const pointField& origins
+)
+{
+    // Kernel lengths that fit each node's level contour (in 2D, in the
+    // run's plane), unless the dictionary gives one
+    vector normal(Zero);
+    if (s.emptyDir >= 0) normal[s.emptyDir] = 1;
+    const scalar hDefault = dict_.getOrDefault<scalar>("h", 2*average(s.h));
+    const word which = dict_.getOrDefault<word>("nodes", "all");
+    nodeH_.setSize(frames_.size());
+    forAll(nodeH_, f)
+    {
+        const skeleton& sk = frames_.frame(f);
+        DynamicList<scalar> h;
+        forAll(sk.nodes(), c)
+        {
+            const skeleton::node& nd = sk.nodes()[c];
+            if (which == "all" || nd.type != skeleton::nodeType::regular)
+            {
+                h.append
+                (
+                    dict_.found("h") || nd.contours.empty()
+                  ? hDefault
+                  : sk.contourWeight(c, 1, 16, normal)/sphKernel::kappa
+                );
+            }
+        }
+        nodeH_[f].transfer(h);
+    }
+
+    // Frame 0's control particles: at the fluid particles nearest to its
+    // nodes (a fresh start), or the origins read back (a restart)
+    if (origins.size() == nodes_[0].size())
+    {
+        origin_ = origins;
+    }
+    else
+    {
+        startAt(s, nodes_[0]);
+    }
+    tracks_.setSize(frames_.size() - 1);
+    tracks_[0] = match(origin_, nodeH_[0], 0);
+    for (label n = 1; n + 1 < frames_.size(); ++n)
+    {
+        tracks_[n] = match(nodes_[n], nodeH_[n], n);
+    }
+    move(t);
+}
+
+
+void Foam::controlModels::keyFrame::move(const scalar t)
+{
+    const Tuple2<label, scalar> iw = frames_.interval(t);
+    const label n = iw.first();
+    if (n + 1 >= frames_.size())
+    {
+        // After the last frame: hold its nodes
+        x_ = nodes_.last();
+        h_ = nodeH_.last();
+        U_ = vectorField(x_.size(), Zero);
+        return;
+    }
+    const List<track>& tr = tracks_[n];
+    const scalar w = iw.second();
+    const scalar dt = frames_.time(n + 1) - frames_.time(n);
+    const bool moving = t > frames_.time(0);
+    x_.setSize(tr.size());
+    U_.setSize(tr.size());
+    h_.setSize(tr.size());
+    forAll(tr, k)
+    {
+        x_[k] = (1 - w)*tr[k].x0 + w*tr[k].x1;
+        U_[k] = moving ? (tr[k].x1 - tr[k].x0)/dt : vector::zero;
+        h_[k] = (1 - w)*tr[k].h0 + w*tr[k].h1;
+    }
+}
+
+
+// ************************************************************************* //

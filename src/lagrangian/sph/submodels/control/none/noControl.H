@@ -1,0 +1,48 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::controlModels::none
+
+Description
+    No control (the default when the cloud's dictionary has no `control`):
+    the cloud makes no control call, so a run is bit for bit the plain one.
+
+SourceFiles
+    noControl.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef controlModels_none_H
+#define controlModels_none_H
+
+#include "controlModel.H"
+
+namespace Foam
+{
+namespace controlModels
+{
+
+class none
+:
+    public controlModel
+{
+public:
+
+    TypeName("none");
+
+    none(const dictionary& dict, const fileName& surfaceDir)
+    :
+        controlModel(dict, surfaceDir)
+    {}
+
+    virtual bool active() const { return false; }
+
+    virtual void initialise(const sphFluidState&, const scalar, const pointField&)
+    {}
+
+    virtual void move(const scalar) {}
+};
+
+} // End namespace controlModels
+} // End namespace Foam
+
+#endif

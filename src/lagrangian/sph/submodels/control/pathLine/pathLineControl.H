@@ -1,0 +1,85 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::controlModels::pathLine
+
+Description
+    Path-defining control (seed 2.3, 4.3): the control particles follow a
+    user path. The path is the polyline through `points`, or OpenFOAM's
+    Catmull-Rom spline through them (`spline yes`), as the skeleton
+    library's pathLine. Its arc length s(t) advances at `speed` from
+    `startTime` (default 0), or through the given arrival `times`, one per
+    point (increasing); the control particles stop at the path's end.
+
+    The control particles are the `particles` fluid particles (default 1)
+    nearest to the path's first point at the start; each then moves
+    rigidly with the path: x_c(t) = origin_c + p(s(t)) - p(0), with
+    velocity ds/dt times the path's unit tangent. So a blob whose centre
+    sits on the path's start is carried along it; the force or velocity
+    interpretation (controlModel) drags the fluid with them.
+
+        control
+        {
+            type        pathLine;
+            points      ((0.1 0.1 0) (0.2 0.25 0) (0.3 0.1 0));
+            spline      yes;
+            speed       0.5;            // or: times (0 0.4 0.8);
+            particles   5;
+            interpretation  force;
+            attraction  20;
+            velocityGain 10;
+        }
+
+SourceFiles
+    pathLineControl.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef controlModels_pathLine_H
+#define controlModels_pathLine_H
+
+#include "controlModel.H"
+
+namespace Foam
+{
+namespace controlModels
+{
+
+class pathLine
+:
+    public controlModel
+{
+    //- The fine polyline and its cumulative arc length
+    pointField curve_;
+    scalarField s_;
+
+    //- Arrival times and arc lengths at the user's points (speed: two)
+    scalarField tKnot_, sKnot_;
+
+    const label nParticles_;
+
+    //- Arc length and its rate at time t
+    void arc(const scalar t, scalar& s, scalar& dsdt) const;
+
+    //- Point and unit tangent at arc length s
+    void at(const scalar s, point& p, vector& tangent) const;
+
+public:
+
+    TypeName("pathLine");
+
+    pathLine(const dictionary& dict, const fileName& surfaceDir);
+
+    virtual void initialise
+    (
+        const sphFluidState& s,
+        const scalar t,
+        const pointField& origins
+    );
+
+    virtual void move(const scalar t);
+};
+
+} // End namespace controlModels
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,177 @@
+/*---------------------------------------------------------------------------*\
+    Control: the minimum-cost assignment against brute force over every
+    permutation on random small sets; the key-frame matching rule (split,
+    merge: every node of both frames used); the path-line control's arc
+    length, speed and tangent on a straight path; bad control input.
+\*---------------------------------------------------------------------------*/
+
+#include <gtest/gtest.h>
+#include "minCostAssignment.H"
+#include "controlModel.H"
+#include "keyFrameControl.H"
+#include "IStringStream.H"
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+using namespace Foam;
+
+namespace
+{
+
+dictionary dict(const std::string& text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+std::string ioErrorOf(const std::function<void()>& f)
+{
+    FatalIOError.throwExceptions();
+    try { f(); }
+    catch (const Foam::IOerror& e) { return e.message(); }
+    catch (const Foam::error& e) { return e.message(); }
+    return "";
+}
+
+} // End anonymous namespace
+
+
+TEST(minCostAssignment, matchesBruteForce)
+{
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        const label n = 1 + trial % 5, m = n + trial % 3;
+        std::vector<std::vector<scalar>> cost(n, std::vector<scalar>(m));
+        for (auto& row : cost) for (auto& c : row) c = u(gen);
+        const labelList col = minCostAssignment(cost);
+
+        // Distinct columns
+        labelList sorted(col);
+        std::sort(sorted.begin(), sorted.end());
+        ASSERT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
+        scalar got = 0;
+        forAll(col, r) got += cost[r][col[r]];
+
+        // Brute force: every injective map of n rows into m columns
+        std::vector<label> cols(m);
+        std::iota(cols.begin(), cols.end(), 0);
+        scalar best = 1e30;
+        do
+        {
+            scalar c = 0;
+            for (label r = 0; r < n; ++r) c += cost[r][cols[r]];
+            best = std::min(best, c);
+        } while (std::next_permutation(cols.begin(), cols.end()));
+        EXPECT_NEAR(got, best, 1e-12) << "n " << n << " m " << m;
+    }
+}
+
+
+// The key-frame matching rule, 3 points to 5 (split) and 5 to 3 (merge):
+// max(M, K) tracks, every particle and node used, the larger side once
+// each, and the least total squared distance among all such matchings
+// (brute force over the 3^5 maps)
+TEST(keyFrameControl, splitAndMergeUseEveryNode)
+{
+    auto line = [](std::initializer_list<scalar> xs)
+    {
+        pointField p;
+        for (const scalar x : xs) p.append(point(x, 0, 0));
+        return p;
+    };
+    const pointField three(line({0, 1, 2})), five(line({-0.1, 0.4, 0.9, 1.5, 2.1}));
+    for (const bool split : {true, false})
+    {
+        const pointField& a = split ? three : five;
+        const pointField& b = split ? five : three;
+        const List<labelPair> ij = controlModels::keyFrame::matchNodes(a, b);
+        ASSERT_EQ(ij.size(), 5);
+        labelList useA(a.size(), 0), useB(b.size(), 0);
+        scalar cost = 0;
+        for (const labelPair& p : ij)
+        {
+            ++useA[p.first()];
+            ++useB[p.second()];
+            cost += magSqr(a[p.first()] - b[p.second()]);
+        }
+        for (const label u : useA) EXPECT_GE(u, 1);
+        for (const label u : useB) EXPECT_GE(u, 1);
+        // The larger side is used exactly once each
+        for (const label u : (split ? useB : useA)) EXPECT_EQ(u, 1);
+
+        // Brute force over every map of the larger side onto the smaller
+        // that covers the smaller
+        const label nBig = 5, nSmall = 3;
+        scalar best = 1e30;
+        labelList m(nBig, 0);
+        for (label code = 0; code < 243; ++code)
+        {
+            label c = code;
+            labelList hit(nSmall, 0);
+            scalar s = 0;
+            for (label k = 0; k < nBig; ++k)
+            {
+                m[k] = c % 3; c /= 3;
+                ++hit[m[k]];
+                s += split ? magSqr(b[k] - a[m[k]]) : magSqr(a[k] - b[m[k]]);
+            }
+            if (hit[0] && hit[1] && hit[2]) best = std::min(best, s);
+        }
+        EXPECT_NEAR(cost, best, 1e-12) << (split ? "split" : "merge");
+    }
+}
+
+
+TEST(pathLineControl, arcLengthSpeedAndTangent)
+{
+    // Straight path along x, 1 m at 0.5 m/s from t = 0.2
+    autoPtr<controlModel> c = controlModel::New
+    (
+        dict("control { type pathLine; points ((0 0 0) (0.4 0 0) (1 0 0));"
+             " speed 0.5; startTime 0.2; h 0.1; }"),
+        fileName()
+    );
+    sphFluidState s;
+    s.setSize(3);
+    s.x[0] = point(0.01, 0, 0); s.x[1] = point(0.5, 0, 0); s.x[2] = point(-0.3, 0, 0);
+    s.h = 0.05;
+    c->initialise(s, 0, pointField());
+    ASSERT_EQ(c->positions().size(), 1);
+    EXPECT_EQ(c->origins()[0], s.x[0]);          // nearest to the start
+    EXPECT_EQ(c->lengths()[0], 0.1);
+    c->move(0.1);                                 // before the start: resting
+    EXPECT_EQ(c->positions()[0], s.x[0]);
+    EXPECT_EQ(mag(c->velocities()[0]), 0);
+    c->move(1.2);                                 // 0.5 m along
+    EXPECT_NEAR(c->positions()[0].x(), 0.51, 1e-12);
+    EXPECT_NEAR(c->velocities()[0].x(), 0.5, 1e-12);
+    c->move(5);                                   // past the end: stopped there
+    EXPECT_NEAR(c->positions()[0].x(), 1.01, 1e-12);
+    EXPECT_EQ(mag(c->velocities()[0]), 0);
+}
+
+
+TEST(pathLineControl, badInput)
+{
+    auto err = [](const std::string& d)
+    {
+        return ioErrorOf([&]{ controlModel::New(dict("control {" + d + "}"), fileName()); });
+    };
+    EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); speed 0;").find("speed must be positive"),
+              std::string::npos);
+    EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); times (0 1 2);").find("one arrival time per point"),
+              std::string::npos);
+    EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0) (2 0 0)); times (0 2 1);").find("times must increase"),
+              std::string::npos);
+    EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); speed 1; interpretation push;").find("push"),
+              std::string::npos);
+    EXPECT_NE(err("type steer;").find("Unknown control type steer"), std::string::npos);
+    EXPECT_NE(err("type keyFrame; target { type reebGraph; levels 4; frames ({ time 0; surface missing.stl; }"
+                  " { time 1; surface missing.stl; }); }").find("missing.stl"), std::string::npos);
+    EXPECT_NE(err("type keyFrame; target { type reebGraph; levels 4; frames ({ time 1; surface a.stl; }"
+                  " { time 0; surface a.stl; }); }").find("increase"), std::string::npos);
+}

@@ -1,0 +1,90 @@
+"""Metrics and the control-against-realism chart of keyFrameShape.
+Usage: keyFrame.py RUNS
+
+Reads each run's postProcessing/targetMetrics/sph.dat (targetMetrics: the
+fraction of the fluid inside the frame being approached, its distance to
+it, the target's coverage, the density error and kinetic energy at every
+written time). Per run (summary.csv): inside fraction and coverage at each
+frame time after the first, their means (the control), the peak density
+error (the realism), the solver's seconds and their ratio to none's.
+"""
+import os
+import re
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
+from foamio import write_csv  # noqa: E402
+from analysis import family_colour  # noqa: E402
+
+runs = sys.argv[1]
+FRAMES = (1.0, 2.0)
+names = sorted(n for n in os.listdir(runs)
+               if os.path.isfile(os.path.join(runs, n, 'postProcessing', 'targetMetrics', 'sph.dat')))
+rows, summary, data = [], [], {}
+for name in names:
+    d = np.loadtxt(os.path.join(runs, name, 'postProcessing', 'targetMetrics', 'sph.dat'))
+    data[name] = d
+    for t, f, ins, dist, cov, err, ke in d:
+        rows.append(dict(run=name, time=t, frame=int(f), inside=ins, distance=dist,
+                         coverage=cov, densityError=err, KE=ke))
+    log = open(os.path.join(runs, name, 'log.sphFoam')).read()
+    r = dict(run=name, seconds=float(re.search(r'WallTime = ([0-9.eE+-]+) s', log).group(1)),
+             peakDensityError=d[:, 5].max())
+    for k, tf in enumerate(FRAMES):
+        row = d[np.argmin(np.abs(d[:, 0] - tf))]
+        r[f'inside{k + 1}'] = row[2]
+        r[f'coverage{k + 1}'] = row[4]
+    r['meanInside'] = np.mean([r[f'inside{k + 1}'] for k in range(len(FRAMES))])
+    r['meanCoverage'] = np.mean([r[f'coverage{k + 1}'] for k in range(len(FRAMES))])
+    summary.append(r)
+base = next(r['seconds'] for r in summary if r['run'] == 'none')
+for r in summary:
+    r['costRatio'] = r['seconds']/base
+
+write_csv('metrics.csv', rows, ['run', 'time', 'frame', 'inside', 'distance', 'coverage',
+                                'densityError', 'KE'], 5)
+cols = ['run', 'inside1', 'coverage1', 'inside2', 'coverage2', 'meanInside', 'meanCoverage',
+        'peakDensityError', 'seconds', 'costRatio']
+write_csv('summary.csv', summary, cols, 4)
+print(f"{'run':>14} {'inside bar':>10} {'cover bar':>9} {'inside ring':>11} {'cover ring':>10} "
+      f"{'peak rho err':>12} {'seconds':>8} {'cost':>6}")
+for r in summary:
+    print(f"{r['run']:>14} {r['inside1']:10.2f} {r['coverage1']:9.2f} {r['inside2']:11.2f} "
+          f"{r['coverage2']:10.2f} {r['peakDensityError']:12.4f} {r['seconds']:8.2f} {r['costRatio']:6.2f}")
+
+
+fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
+for name, d in data.items():
+    ax[0].plot(d[:, 0], d[:, 2], color=family_colour(name, data), label=name)
+    ax[1].plot(d[:, 0], d[:, 4], color=family_colour(name, data), label=name)
+for a, title in zip(ax[:2], ('fraction of the fluid inside the next frame',
+                             "coverage of the next frame's volume")):
+    for tf in FRAMES:
+        a.axvline(tf, color='grey', lw=0.8, ls=':')
+    a.set_title(title, fontsize=10)
+    a.set_xlabel('t [s] (frames at 1 s: bar, 2 s: ring)')
+    a.grid(alpha=0.3)
+ax[0].legend(fontsize=7)
+for kind, c in (('force', 'tab:blue'), ('velocity', 'tab:red')):
+    fam = sorted((r for r in summary if r['run'].startswith(kind)),
+                 key=lambda r: float(r['run'].split('-s')[1]))
+    ax[2].plot([r['peakDensityError'] for r in fam], [1 - r['meanInside'] for r in fam], 'o-',
+               color=c, label=kind)
+    for r in fam:
+        ax[2].annotate('s ' + r['run'].split('-s')[1], (r['peakDensityError'], 1 - r['meanInside']),
+                       fontsize=7, xytext=(3, 3), textcoords='offset points')
+none = next(r for r in summary if r['run'] == 'none')
+ax[2].plot([none['peakDensityError']], [1 - none['meanInside']], 'ks', label='none')
+ax[2].set_xlabel('peak density error max(rho/rho0 - 1) (realism: lower is better)')
+ax[2].set_ylabel('fraction outside the frame at the frame times (control: lower is better)')
+ax[2].set_title('control against realism (seed Figure 2-4, measured)', fontsize=10)
+ax[2].grid(alpha=0.3)
+ax[2].legend(fontsize=8)
+fig.tight_layout()
+fig.savefig('keyFrame.png', dpi=110)
+print('\nWrote metrics.csv, summary.csv, keyFrame.png')

@@ -1,0 +1,124 @@
+"""Control metrics and the control-against-realism chart of pathFollow.
+Usage: pathFollow.py RUNS PATH_VTK
+
+At every write time of every run (RUNS/<name>):
+  pathDistance  mean distance of the fluid particles to the path (the
+                skeleton's 400 samples as a polyline)
+  inTube        fraction of the fluid within 5 cm of the path
+  lag           distance of the fluid's centroid to the control
+                particles' centroid (where control wants the fluid)
+  densityError  max(rho/rho0 - 1) (compression), KE the kinetic energy
+Per run (summary.csv): the time means of lag and pathDistance from the
+control's start (0.1 s), the end values, the peak density error, the
+solver's seconds and their ratio to the uncontrolled run's.
+"""
+import os
+import re
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
+from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
+from analysis import family_colour  # noqa: E402
+
+runs, pathVtk = sys.argv[1], sys.argv[2]
+RHO0, TUBE, START = 1000.0, 0.05, 0.1
+
+
+def vtk_points(path):
+    text = open(path).read()
+    m = re.search(r'POINTS\s+(\d+)\s+\w+\s', text)
+    n = int(m.group(1))
+    return np.array(text[m.end():].split()[:3*n], float).reshape(n, 3)[:, :2]
+
+
+P = vtk_points(pathVtk)
+A, B = P[:-1], P[1:]
+
+
+def distance_to_path(x):
+    ab = B - A
+    t = np.clip(((x[:, None, :] - A[None]) * ab[None]).sum(-1) / (ab**2).sum(-1)[None], 0, 1)
+    q = A[None] + t[..., None]*ab[None]
+    return np.linalg.norm(x[:, None, :] - q, axis=2).min(axis=1)
+
+
+rows, summary, series = [], [], {}
+names = sorted(n for n in os.listdir(runs) if os.path.isdir(os.path.join(runs, n)))
+for name in names:
+    case = os.path.join(runs, name)
+    s = []
+    for t, d in time_dirs(case):
+        f = os.path.join(d, 'lagrangian', 'sph')
+        if not os.path.isfile(os.path.join(f, 'positions')):
+            continue
+        x = read_positions(os.path.join(f, 'positions'))[:, :2]
+        U = read_cloud_field(os.path.join(f, 'U'))
+        m = read_cloud_field(os.path.join(f, 'mass'))
+        rho = read_cloud_field(os.path.join(f, 'rho'))
+        c = os.path.join(d, 'lagrangian', 'sphControl', 'positions')
+        lag = (np.linalg.norm(x.mean(0) - read_positions(c)[:, :2].mean(0))
+               if os.path.isfile(c) else np.nan)
+        dist = distance_to_path(x)
+        r = dict(run=name, time=t, pathDistance=dist.mean(), inTube=float((dist < TUBE).mean()),
+                 lag=lag, densityError=float(max(rho.max()/RHO0 - 1, 0)),
+                 KE=float(0.5*(m*(U**2).sum(1)).sum()))
+        rows.append(r)
+        s.append(r)
+    series[name] = s
+    log = open(os.path.join(case, 'log.sphFoam')).read()
+    wall = float(re.search(r'WallTime = ([0-9.eE+-]+) s', log).group(1))
+    after = [r for r in s if r['time'] >= START]
+    summary.append(dict(run=name, meanLag=np.nanmean([r['lag'] for r in after]) if name != 'none' else np.nan,
+                        meanPathDistance=np.mean([r['pathDistance'] for r in after]),
+                        endInTube=s[-1]['inTube'], endPathDistance=s[-1]['pathDistance'],
+                        peakDensityError=max(r['densityError'] for r in s), seconds=wall))
+
+base = next(r['seconds'] for r in summary if r['run'] == 'none')
+for r in summary:
+    r['costRatio'] = r['seconds']/base
+
+write_csv('control.csv', rows, ['run', 'time', 'pathDistance', 'inTube', 'lag', 'densityError', 'KE'], 5)
+cols = ['run', 'meanLag', 'meanPathDistance', 'endInTube', 'endPathDistance', 'peakDensityError',
+        'seconds', 'costRatio']
+write_csv('summary.csv', summary, cols, 4)
+print(f"{'run':>22} {'mean lag':>9} {'path dist':>9} {'end in tube':>11} {'peak rho err':>12} "
+      f"{'seconds':>8} {'cost':>6}")
+for r in summary:
+    print(f"{r['run']:>22} {r['meanLag']:9.3f} {r['meanPathDistance']:9.3f} {r['endInTube']:11.2f} "
+          f"{r['peakDensityError']:12.3f} {r['seconds']:8.2f} {r['costRatio']:6.2f}")
+
+fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
+for name, s in series.items():
+    style = '--' if 'coarse' in name else '-'
+    ax[0].plot([r['time'] for r in s], [r['pathDistance'] for r in s], style, color=family_colour(name, series), label=name)
+    ax[1].plot([r['time'] for r in s], [r['inTube'] for r in s], style, color=family_colour(name, series), label=name)
+ax[0].set_title('mean distance of the fluid to the path [m]', fontsize=10)
+ax[1].set_title(f'fraction of the fluid within {TUBE*100:.0f} cm of the path', fontsize=10)
+for a in ax[:2]:
+    a.set_xlabel('t [s]')
+    a.grid(alpha=0.3)
+ax[0].legend(fontsize=7)
+for kind, colour in (('force', 'tab:blue'), ('velocity', 'tab:red')):
+    fam = [r for r in summary if r['run'].startswith(kind) and 'coarse' not in r['run']]
+    fam.sort(key=lambda r: float(r['run'].split('-s')[1]))
+    ax[2].plot([r['peakDensityError'] for r in fam], [r['meanLag'] for r in fam], 'o-',
+               color=colour, label=kind)
+    for r in fam:
+        ax[2].annotate('s ' + r['run'].split('-s')[1], (r['peakDensityError'], r['meanLag']),
+                       fontsize=7, xytext=(3, 3), textcoords='offset points')
+    co = [r for r in summary if r['run'].startswith(kind) and 'coarse' in r['run']]
+    ax[2].plot([r['peakDensityError'] for r in co], [r['meanLag'] for r in co], 's',
+               color=colour, mfc='none', label=kind + ' coarse')
+ax[2].set_xlabel('peak density error max(rho/rho0 - 1) (realism: lower is better)')
+ax[2].set_ylabel('mean lag behind the control [m] (control: lower is better)')
+ax[2].set_title('control against realism (seed Figure 2-4, measured)', fontsize=10)
+ax[2].grid(alpha=0.3)
+ax[2].legend(fontsize=8)
+fig.tight_layout()
+fig.savefig('control.png', dpi=110)
+print('\nWrote control.csv, summary.csv, control.png')
