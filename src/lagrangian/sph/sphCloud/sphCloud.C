@@ -517,6 +517,11 @@ void Foam::sphCloud::resetState()
 
 void Foam::sphCloud::computeAccelerations()
 {
+    if (control_->active())
+    {
+        control_->move(mesh_.time().value());
+        smoothingLength_->setControl(control_->positions(), control_->lengths());
+    }
     estimateDensity();
     eos_->correct(state_.rho, state_.p);
     if (boundary_->active())
@@ -547,7 +552,6 @@ void Foam::sphCloud::computeAccelerations()
      && control_->form() == controlModel::interpretation::force
     )
     {
-        control_->move(mesh_.time().value());
         control_->addAccelerations(state_, *W_, grid_, eos_->rho0());
     }
     if (state_.emptyDir >= 0)

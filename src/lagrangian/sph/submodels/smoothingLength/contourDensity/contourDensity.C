@@ -55,6 +55,13 @@ Foam::smoothingLengthModels::contourDensity::contourDensity
             << " merge) and all" << exit(FatalIOError);
     }
 
+    if (!dict.found("skeleton"))
+    {
+        // The control model's particles and lengths come each step
+        Info<< "    " << type() << ": kernels fitted at the control particles"
+            << endl;
+        return;
+    }
     fileName dir =
         dict.getOrDefault<fileName>("surfaceDir", "<constant>/triSurface");
     dir.expand();
@@ -105,40 +112,68 @@ Foam::smoothingLengthModels::contourDensity::contourWeights
     const sphKernelTable& W
 )
 {
+    vector normal(Zero);
+    if (s.emptyDir >= 0) normal[s.emptyDir] = 1;
+    pointField centres(nodes.size());
+    scalarField hc(nodes.size()), wc(nodes.size());
+    forAll(nodes, k)
+    {
+        const label c = nodes[k];
+        centres[k] = target.nodes()[c].position;
+        // The control particle: the fluid particle nearest to the node
+        label nearest = 0;
+        scalar d2 = VGREAT;
+        forAll(s.x, i)
+        {
+            const scalar r2 = magSqr(s.x[i] - centres[k]);
+            if (r2 < d2) { d2 = r2; nearest = i; }
+        }
+        hc[k] = s.h[nearest];
+        wc[k] = target.contourWeight(c, W.kappa*hc[k], 16, normal);
+    }
+    return blendedWeights(centres, hc, wc, s, W);
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::smoothingLengthModels::contourDensity::blendedWeights
+(
+    const pointField& centres,
+    const scalarField& hc,
+    const scalarField& wc,
+    const sphFluidState& s,
+    const sphKernelTable& W
+)
+{
     const label n = s.size();
     tmp<scalarField> tw(new scalarField(n, 1));
     scalarField& w = tw.ref();
     scalarField reach(n, Zero);
-    vector normal(Zero);
-    if (s.emptyDir >= 0) normal[s.emptyDir] = 1;
-
-    for (const label c : nodes)
+    forAll(centres, k)
     {
-        const point& xc = target.nodes()[c].position;
-
-        // The control particle: nearest to the node
-        label nearest = -1;
-        scalar d2 = VGREAT;
+        const scalar W0 = W.W(0, hc[k]);
         forAll(s.x, i)
         {
-            const scalar r2 = magSqr(s.x[i] - xc);
-            if (r2 < d2) { d2 = r2; nearest = i; }
-        }
-        if (nearest < 0) continue;
-        const scalar hc = s.h[nearest];
-        const scalar wc = target.contourWeight(c, W.kappa*hc, 16, normal);
-        const scalar W0 = W.W(0, hc);
-        forAll(s.x, i)
-        {
-            const scalar b = W.W(mag(s.x[i] - xc), hc)/W0;
+            const scalar b = W.W(mag(s.x[i] - centres[k]), hc[k])/W0;
             if (b > reach[i])
             {
                 reach[i] = b;
-                w[i] = b*wc + (1 - b);
+                w[i] = b*wc[k] + (1 - b);
             }
         }
     }
     return tw;
+}
+
+
+void Foam::smoothingLengthModels::contourDensity::setControl
+(
+    const pointField& x,
+    const scalarField& h
+)
+{
+    controlX_ = x;
+    controlH_ = h;
 }
 
 
@@ -162,6 +197,12 @@ bool Foam::smoothingLengthModels::contourDensity::correct
     // first call sums its own: the particles' density is not a summation
     // yet). With h0: a pilot at h0, as AKDE, so a short h cannot raise its
     // own density (the self term, m W(0, h) ~ h^-d) and shorten itself more
+    if (!skeleton_ && controlX_.empty())
+    {
+        FatalErrorInFunction
+            << type() << " without a skeleton fits the kernels at the control"
+            << " particles: give a control model, or a skeleton" << exit(FatalError);
+    }
     if (h0_ > 0) s.h = h0_;
     tmp<scalarField> trho;
     if (epsilon_ > 0)
@@ -171,7 +212,30 @@ bool Foam::smoothingLengthModels::contourDensity::correct
           ? density(selector(), nullptr)
           : tmp<scalarField>(s.rho);
     }
-    const tmp<scalarField> wc = contourWeights(*skeleton_, nodes_, s, W);
+    // At control particles: each fitted length h_c (the key frame's
+    // contour) over the base length of its nearest fluid particle
+    tmp<scalarField> wc;
+    if (skeleton_)
+    {
+        wc = contourWeights(*skeleton_, nodes_, s, W);
+    }
+    else
+    {
+        scalarField base(controlX_.size()), w(controlX_.size());
+        forAll(controlX_, k)
+        {
+            label nearest = 0;
+            scalar d2 = VGREAT;
+            forAll(s.x, i)
+            {
+                const scalar r2 = magSqr(s.x[i] - controlX_[k]);
+                if (r2 < d2) { d2 = r2; nearest = i; }
+            }
+            base[k] = s.h[nearest];
+            w[k] = controlH_[k]/base[k];
+        }
+        wc = blendedWeights(controlX_, base, w, s, W);
+    }
     scalarField h(s.h*wc());
     if (epsilon_ > 0)
     {

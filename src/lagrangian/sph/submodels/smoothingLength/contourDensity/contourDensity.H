@@ -37,6 +37,11 @@ Description
                                   // density at h0 (not h_prev, rho_prev)
         }
 
+    Without `skeleton`, the kernels are fitted at the control model's
+    particles instead (the seed's pairing of control and kernel length):
+    w_c = h_c/h of the fluid particle nearest to each, h_c the control
+    particle's length (keyFrame: its node's contour), blended as above.
+
     The skeleton's surface is read from constant/triSurface (`surfaceDir`
     to change it). As the seed has it, the weights multiply the previous h,
     so w_d compounds from step to step until the clamps or a balance stop
@@ -66,9 +71,12 @@ class contourDensity
 :
     public smoothingLengthModel
 {
-    //- The target's skeleton and the nodes whose contours weigh
+    //- The target's skeleton and the nodes whose contours weigh (none:
+    //  the control particles, controlX_ with fitted lengths controlH_)
     std::unique_ptr<const skeleton> skeleton_;
     labelList nodes_;
+    pointField controlX_;
+    scalarField controlH_;
 
     //- Reference length the weights multiply (0: the previous h)
     const scalar h0_;
@@ -100,6 +108,20 @@ public:
         const sphFluidState& s,
         const sphKernelTable& W
     );
+
+    //- Weights w_c at centres with kernel lengths hc, blended into the
+    //  particles within reach: b w_c + 1 - b, b = W(r, hc)/W(0, hc)
+    static tmp<scalarField> blendedWeights
+    (
+        const pointField& centres,
+        const scalarField& hc,
+        const scalarField& wc,
+        const sphFluidState& s,
+        const sphKernelTable& W
+    );
+
+    //- The control particles and their fitted lengths (without a skeleton)
+    virtual void setControl(const pointField& x, const scalarField& h);
 
     virtual void initialise(sphFluidState& s);
 

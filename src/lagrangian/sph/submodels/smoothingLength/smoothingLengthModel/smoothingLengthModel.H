@@ -67,6 +67,10 @@ public:
     //  and weights the pressure force by the model's s.omega
     virtual bool conservative() const { return false; }
 
+    //- The control particles (positions, kernel lengths), each step when
+    //  there is control; models that fit kernels at them use them
+    virtual void setControl(const pointField&, const scalarField&) {}
+
     //- Update h for the current positions; false if h did not change
     virtual bool correct
     (
