@@ -107,6 +107,23 @@ public:
 
     //- Total fluid mass
     scalar totalMass() const { return sum(m); }
+
+    //- Index of the fluid particle nearest to each point (a scan of all:
+    //  for the few control and skeleton points)
+    labelList nearest(const pointField& points) const
+    {
+        labelList k(points.size(), -1);
+        forAll(points, c)
+        {
+            scalar d2 = VGREAT;
+            forAll(x, i)
+            {
+                const scalar r2 = magSqr(x[i] - points[c]);
+                if (r2 < d2) { d2 = r2; k[c] = i; }
+            }
+        }
+        return k;
+    }
 };
 
 } // End namespace Foam

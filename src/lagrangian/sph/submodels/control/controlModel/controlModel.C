@@ -67,29 +67,9 @@ Foam::autoPtr<Foam::controlModel> Foam::controlModel::New
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
-Foam::labelList Foam::controlModel::nearestParticles
-(
-    const sphFluidState& s,
-    const pointField& p
-)
-{
-    labelList nearest(p.size(), -1);
-    forAll(p, c)
-    {
-        scalar d2 = VGREAT;
-        forAll(s.x, i)
-        {
-            const scalar r2 = magSqr(s.x[i] - p[c]);
-            if (r2 < d2) { d2 = r2; nearest[c] = i; }
-        }
-    }
-    return nearest;
-}
-
-
 void Foam::controlModel::startAt(const sphFluidState& s, const pointField& p)
 {
-    const labelList nearest = nearestParticles(s, p);
+    const labelList nearest = s.nearest(p);
     origin_.setSize(p.size());
     forAll(p, c) origin_[c] = s.x[nearest[c]];
     h_.setSize(p.size(), dict_.getOrDefault<scalar>("h", 2*average(s.h)));

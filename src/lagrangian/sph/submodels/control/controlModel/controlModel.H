@@ -88,9 +88,6 @@ protected:
     vectorField U_;
     scalarField h_;
 
-    //- The fluid particle nearest to each point (brute force: few points)
-    static labelList nearestParticles(const sphFluidState& s, const pointField& p);
-
     //- Set origins from the fluid particles nearest to p (h from the
     //  dictionary, or twice the fluid's mean h)
     void startAt(const sphFluidState& s, const pointField& p);

@@ -115,21 +115,14 @@ Foam::smoothingLengthModels::contourDensity::contourWeights
     vector normal(Zero);
     if (s.emptyDir >= 0) normal[s.emptyDir] = 1;
     pointField centres(nodes.size());
-    scalarField hc(nodes.size()), wc(nodes.size());
+    forAll(nodes, k) centres[k] = target.nodes()[nodes[k]].position;
+
+    // The control particles: the fluid particles nearest to the nodes
+    const scalarField hc(s.h, s.nearest(centres));
+    scalarField wc(nodes.size());
     forAll(nodes, k)
     {
-        const label c = nodes[k];
-        centres[k] = target.nodes()[c].position;
-        // The control particle: the fluid particle nearest to the node
-        label nearest = 0;
-        scalar d2 = VGREAT;
-        forAll(s.x, i)
-        {
-            const scalar r2 = magSqr(s.x[i] - centres[k]);
-            if (r2 < d2) { d2 = r2; nearest = i; }
-        }
-        hc[k] = s.h[nearest];
-        wc[k] = target.contourWeight(c, W.kappa*hc[k], 16, normal);
+        wc[k] = target.contourWeight(nodes[k], W.kappa*hc[k], 16, normal);
     }
     return blendedWeights(centres, hc, wc, s, W);
 }
@@ -221,20 +214,8 @@ bool Foam::smoothingLengthModels::contourDensity::correct
     }
     else
     {
-        scalarField base(controlX_.size()), w(controlX_.size());
-        forAll(controlX_, k)
-        {
-            label nearest = 0;
-            scalar d2 = VGREAT;
-            forAll(s.x, i)
-            {
-                const scalar r2 = magSqr(s.x[i] - controlX_[k]);
-                if (r2 < d2) { d2 = r2; nearest = i; }
-            }
-            base[k] = s.h[nearest];
-            w[k] = controlH_[k]/base[k];
-        }
-        wc = blendedWeights(controlX_, base, w, s, W);
+        const scalarField base(s.h, s.nearest(controlX_));
+        wc = blendedWeights(controlX_, base, controlH_/base, s, W);
     }
     scalarField h(s.h*wc());
     if (epsilon_ > 0)
