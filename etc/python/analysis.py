@@ -1,10 +1,29 @@
 """Shared helpers of the tutorials' analysis scripts.
 
 clusters(x, link)            connected pieces of a point set, links < link
+solver_seconds(case)         sphFoam's WallTime in case/log.sphFoam
+with_cost(rows)              adds costRatio: seconds over the run 'none's
 family_colour(name, names)   a run's colour: Blues for force-*, Reds for
                              velocity-* (darker: stronger s), black for none
 """
+import os
+import re
+
 import numpy as np
+
+
+def solver_seconds(case):
+    """The solver's own WallTime (the time loop) from case/log.sphFoam."""
+    log = open(os.path.join(case, 'log.sphFoam')).read()
+    return float(re.search(r'WallTime = ([0-9.eE+-]+) s', log).group(1))
+
+
+def with_cost(rows):
+    """Give each row (with 'run', 'seconds') costRatio against run 'none'."""
+    base = next(r['seconds'] for r in rows if r['run'] == 'none')
+    for r in rows:
+        r['costRatio'] = r['seconds']/base
+    return rows
 
 
 def clusters(x, link):

@@ -159,6 +159,34 @@ Foam::scalar Foam::skeleton::contourDistance
 }
 
 
+bool Foam::skeleton::criticalOnly
+(
+    const dictionary& dict,
+    const word& defaultChoice
+)
+{
+    const word which = dict.getOrDefault<word>("nodes", defaultChoice);
+    if (which != "critical" && which != "all")
+    {
+        FatalIOErrorInFunction(dict)
+            << "nodes " << which << ": valid choices are critical (end, split,"
+            << " merge) and all" << exit(FatalIOError);
+    }
+    return which == "critical";
+}
+
+
+Foam::labelList Foam::skeleton::selected(const bool criticalOnly) const
+{
+    DynamicList<label> taken;
+    forAll(nodes_, c)
+    {
+        if (!criticalOnly || nodes_[c].type != nodeType::regular) taken.append(c);
+    }
+    return labelList(std::move(taken));
+}
+
+
 Foam::scalar Foam::skeleton::contourWeight
 (
     const label nodei,

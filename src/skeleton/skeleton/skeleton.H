@@ -27,6 +27,7 @@ SourceFiles
 #include "pointField.H"
 #include "labelPair.H"
 #include "Enum.H"
+#include "dictionary.H"
 #include "DynamicList.H"
 #include <memory>
 
@@ -99,6 +100,14 @@ public:
         label nLoops() const;
 
         label count(const nodeType t) const;
+
+        //- `nodes critical|all` of a model's dictionary (default given):
+        //  true for critical (end, split, merge); a FatalIOError names the
+        //  choices. Static, so a bad choice fails before a surface is read
+        static bool criticalOnly(const dictionary& dict, const word& defaultChoice);
+
+        //- Indices of the critical nodes, or of all
+        labelList selected(const bool criticalOnly) const;
 
     // Queries
 

@@ -9,7 +9,6 @@ frame time after the first, their means (the control), the peak density
 error (the realism), the solver's seconds and their ratio to none's.
 """
 import os
-import re
 import sys
 
 import numpy as np
@@ -19,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import write_csv  # noqa: E402
-from analysis import family_colour  # noqa: E402
+from analysis import family_colour, solver_seconds, with_cost  # noqa: E402
 
 runs = sys.argv[1]
 FRAMES = (1.0, 2.0)
@@ -32,8 +31,7 @@ for name in names:
     for t, f, ins, dist, cov, err, ke in d:
         rows.append(dict(run=name, time=t, frame=int(f), inside=ins, distance=dist,
                          coverage=cov, densityError=err, KE=ke))
-    log = open(os.path.join(runs, name, 'log.sphFoam')).read()
-    r = dict(run=name, seconds=float(re.search(r'WallTime = ([0-9.eE+-]+) s', log).group(1)),
+    r = dict(run=name, seconds=solver_seconds(os.path.join(runs, name)),
              peakDensityError=d[:, 5].max())
     for k, tf in enumerate(FRAMES):
         row = d[np.argmin(np.abs(d[:, 0] - tf))]
@@ -42,9 +40,7 @@ for name in names:
     r['meanInside'] = np.mean([r[f'inside{k + 1}'] for k in range(len(FRAMES))])
     r['meanCoverage'] = np.mean([r[f'coverage{k + 1}'] for k in range(len(FRAMES))])
     summary.append(r)
-base = next(r['seconds'] for r in summary if r['run'] == 'none')
-for r in summary:
-    r['costRatio'] = r['seconds']/base
+with_cost(summary)
 
 write_csv('metrics.csv', rows, ['run', 'time', 'frame', 'inside', 'distance', 'coverage',
                                 'densityError', 'KE'], 5)

@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
-from analysis import family_colour  # noqa: E402
+from analysis import family_colour, solver_seconds, with_cost  # noqa: E402
 
 runs, pathVtk = sys.argv[1], sys.argv[2]
 RHO0, TUBE, START = 1000.0, 0.05, 0.1
@@ -70,17 +70,13 @@ for name in names:
         rows.append(r)
         s.append(r)
     series[name] = s
-    log = open(os.path.join(case, 'log.sphFoam')).read()
-    wall = float(re.search(r'WallTime = ([0-9.eE+-]+) s', log).group(1))
     after = [r for r in s if r['time'] >= START]
     summary.append(dict(run=name, meanLag=np.nanmean([r['lag'] for r in after]) if name != 'none' else np.nan,
                         meanPathDistance=np.mean([r['pathDistance'] for r in after]),
                         endInTube=s[-1]['inTube'], endPathDistance=s[-1]['pathDistance'],
-                        peakDensityError=max(r['densityError'] for r in s), seconds=wall))
+                        peakDensityError=max(r['densityError'] for r in s), seconds=solver_seconds(case)))
 
-base = next(r['seconds'] for r in summary if r['run'] == 'none')
-for r in summary:
-    r['costRatio'] = r['seconds']/base
+with_cost(summary)
 
 write_csv('control.csv', rows, ['run', 'time', 'pathDistance', 'inTube', 'lag', 'densityError', 'KE'], 5)
 cols = ['run', 'meanLag', 'meanPathDistance', 'endInTube', 'endPathDistance', 'peakDensityError',

@@ -631,7 +631,7 @@ void Foam::sphCloud::evolve(const scalar dt)
      && control_->form() == controlModel::interpretation::velocity
     )
     {
-        control_->move(mesh_.time().value());
+        // The step's last computeAccelerations moved the control to t
         control_->constrainVelocities(state_, *W_, grid_);
         if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }

@@ -72,7 +72,7 @@ void Foam::controlModel::startAt(const sphFluidState& s, const pointField& p)
     const labelList nearest = s.nearest(p);
     origin_.setSize(p.size());
     forAll(p, c) origin_[c] = s.x[nearest[c]];
-    h_.setSize(p.size(), dict_.getOrDefault<scalar>("h", 2*average(s.h)));
+    h_.setSize(p.size(), defaultLength(s));
 }
 
 

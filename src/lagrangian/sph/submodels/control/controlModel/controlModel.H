@@ -88,8 +88,13 @@ protected:
     vectorField U_;
     scalarField h_;
 
-    //- Set origins from the fluid particles nearest to p (h from the
-    //  dictionary, or twice the fluid's mean h)
+    //- Control kernel length: `h`, or twice the fluid's mean h
+    scalar defaultLength(const sphFluidState& s) const
+    {
+        return dict_.getOrDefault<scalar>("h", 2*average(s.h));
+    }
+
+    //- Set origins from the fluid particles nearest to p, h the default
     void startAt(const sphFluidState& s, const pointField& p);
 
     //- Fluid velocity smoothed by the kernel (Shepard), for `coarse`

@@ -29,31 +29,21 @@ Foam::controlModels::keyFrame::keyFrame
             << "frames: key-frame control needs at least 2 frames, got "
             << frames_.size() << exit(FatalIOError);
     }
-    const word which = dict.getOrDefault<word>("nodes", "all");
-    if (which != "all" && which != "critical")
-    {
-        FatalIOErrorInFunction(dict)
-            << "nodes " << which << ": valid choices are all and critical"
-            << " (end, split, merge)" << exit(FatalIOError);
-    }
+    const bool critical = skeleton::criticalOnly(dict, "all");
+    nodeIds_.setSize(frames_.size());
     nodes_.setSize(frames_.size());
     forAll(nodes_, f)
     {
-        DynamicList<point> p;
-        for (const skeleton::node& nd : frames_.frame(f).nodes())
-        {
-            if (which == "all" || nd.type != skeleton::nodeType::regular)
-            {
-                p.append(nd.position);
-            }
-        }
-        if (p.empty())
+        const skeleton& sk = frames_.frame(f);
+        nodeIds_[f] = sk.selected(critical);
+        if (nodeIds_[f].empty())
         {
             FatalIOErrorInFunction(dict)
                 << "frame " << f << " (time " << frames_.time(f) << ") has no "
-                << which << " node" << exit(FatalIOError);
+                << (critical ? "critical " : "") << "node" << exit(FatalIOError);
         }
-        nodes_[f].transfer(p);
+        nodes_[f].setSize(nodeIds_[f].size());
+        forAll(nodeIds_[f], k) nodes_[f][k] = sk.nodes()[nodeIds_[f][k]].position;
     }
 }
 
@@ -130,27 +120,20 @@ void Foam::controlModels::keyFrame::initialise
     // run's plane), unless the dictionary gives one
     vector normal(Zero);
     if (s.emptyDir >= 0) normal[s.emptyDir] = 1;
-    const scalar hDefault = dict_.getOrDefault<scalar>("h", 2*average(s.h));
-    const word which = dict_.getOrDefault<word>("nodes", "all");
+    const scalar hDefault = defaultLength(s);
     nodeH_.setSize(frames_.size());
     forAll(nodeH_, f)
     {
         const skeleton& sk = frames_.frame(f);
-        DynamicList<scalar> h;
-        forAll(sk.nodes(), c)
+        nodeH_[f].setSize(nodeIds_[f].size());
+        forAll(nodeIds_[f], k)
         {
-            const skeleton::node& nd = sk.nodes()[c];
-            if (which == "all" || nd.type != skeleton::nodeType::regular)
-            {
-                h.append
-                (
-                    dict_.found("h") || nd.contours.empty()
-                  ? hDefault
-                  : sk.contourWeight(c, 1, 16, normal)/sphKernel::kappa
-                );
-            }
+            const label c = nodeIds_[f][k];
+            nodeH_[f][k] =
+                dict_.found("h") || sk.nodes()[c].contours.empty()
+              ? hDefault
+              : sk.contourWeight(c, 1, 16, normal)/sphKernel::kappa;
         }
-        nodeH_[f].transfer(h);
     }
 
     // Frame 0's control particles: at the fluid particles nearest to its

@@ -78,7 +78,8 @@ class keyFrame
 
     const skeletonSequence frames_;
 
-    //- Node positions and kernel lengths of each frame
+    //- The nodes taken from each frame: indices, positions, kernel lengths
+    List<labelList> nodeIds_;
     List<pointField> nodes_;
     List<scalarField> nodeH_;
 

@@ -129,7 +129,6 @@ void Foam::controlModels::pathLine::initialise
     if (origins.size())
     {
         origin_ = origins;
-        h_.setSize(origins.size(), dict_.getOrDefault<scalar>("h", 2*average(s.h)));
     }
     else
     {
@@ -144,8 +143,9 @@ void Foam::controlModels::pathLine::initialise
             order.begin(), order.begin() + n, order.end(),
             [&](const label a, const label b) { return d2[a] < d2[b]; }
         );
-        startAt(s, pointField(s.x, SubList<label>(order, n)));
+        origin_ = pointField(s.x, SubList<label>(order, n));
     }
+    h_.setSize(origin_.size(), defaultLength(s));
     move(t);
 }
 

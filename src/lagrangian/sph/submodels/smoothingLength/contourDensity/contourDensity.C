@@ -47,13 +47,7 @@ Foam::smoothingLengthModels::contourDensity::contourDensity
     if (h0_ < 0) fail("h0 must be positive (or absent: weights on the previous h)");
     if (interval_ < 1) fail("interval must be >= 1 (steps between adaptations)");
 
-    const word which = dict.getOrDefault<word>("nodes", "critical");
-    if (which != "critical" && which != "all")
-    {
-        FatalIOErrorInFunction(dict)
-            << "nodes " << which << ": valid choices are critical (end, split,"
-            << " merge) and all" << exit(FatalIOError);
-    }
+    const bool critical = skeleton::criticalOnly(dict, "critical");
 
     if (!dict.found("skeleton"))
     {
@@ -70,20 +64,16 @@ Foam::smoothingLengthModels::contourDensity::contourDensity
         new skeleton(skeletonModel::New(dict.subDict("skeleton"), dir)->extract())
     );
     DynamicList<label> taken;
-    forAll(skeleton_->nodes(), c)
+    for (const label c : skeleton_->selected(critical))
     {
-        const bool critical =
-            skeleton_->nodes()[c].type != skeleton::nodeType::regular;
-        if ((which == "all" || critical) && skeleton_->nodes()[c].contours.size())
-        {
-            taken.append(c);
-        }
+        if (skeleton_->nodes()[c].contours.size()) taken.append(c);
     }
     nodes_.transfer(taken);
     if (nodes_.empty())
     {
         FatalIOErrorInFunction(dict)
-            << "the skeleton has no " << which << " node with a contour"
+            << "the skeleton has no " << (critical ? "critical" : "")
+            << " node with a contour"
             << " (a pathLine has none): contour weights need a surface"
             << exit(FatalIOError);
     }
