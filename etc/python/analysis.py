@@ -3,8 +3,11 @@
 clusters(x, link)            connected pieces of a point set, links < link
 solver_seconds(case)         sphFoam's WallTime in case/log.sphFoam
 with_cost(rows)              adds costRatio: seconds over the run 'none's
+run_name(name)               ('force', 1.0, 'coarse') from 'force-s1-coarse'
 family_colour(name, names)   a run's colour: Blues for force-*, Reds for
                              velocity-* (darker: stronger s), black for none
+tradeoff(ax, rows, x, y)     control against realism: each family's sweep
+                             as a line, its variants as open markers
 """
 import os
 import re
@@ -42,14 +45,40 @@ def clusters(x, link):
     return len({find(i) for i in range(n)})
 
 
+def run_name(name):
+    """(family, strength, variant) of '<family>-s<strength>[-<variant>]'."""
+    family, rest = name.split('-s', 1)
+    strength, _, variant = rest.partition('-')
+    return family, float(strength), variant
+
+
 def family_colour(name, names):
-    """Colour of run `name` ('none', '<family>-s<strength>[-coarse]') among names."""
+    """Colour of run `name` ('none' or '<family>-s<strength>[-<variant>]') among names."""
     import matplotlib.pyplot as plt
     if name == 'none':
         return 'k'
-    family = name.split('-')[0]
-    fam = sorted((n for n in names if n.split('-')[0] == family and 'coarse' not in n),
-                 key=lambda n: float(n.split('-s')[1]))
-    base = name.replace('-coarse', '')
-    k = (fam.index(base) + 1)/(len(fam) + 1) if base in fam else 0.6
+    family, strength, _ = run_name(name)
+    sweep = sorted(run_name(n)[1] for n in names
+                   if n != 'none' and run_name(n)[0] == family and not run_name(n)[2])
+    k = (sweep.index(strength) + 1)/(len(sweep) + 1) if strength in sweep else 0.6
     return plt.get_cmap('Blues' if family == 'force' else 'Reds')(0.3 + 0.7*k)
+
+
+def tradeoff(ax, rows, x, y):
+    """Plot y(row) against row[x] for every run but none: each family's
+    strength sweep as a line (annotated s), each variant as open markers."""
+    colours = {'force': 'tab:blue', 'velocity': 'tab:red'}
+    markers = iter('sD^v<>')
+    variant_marker = {}
+    runs = [(run_name(r['run']), r) for r in rows if r['run'] != 'none']
+    for family, colour in colours.items():
+        sweep = sorted((n[1], r) for n, r in runs if n[0] == family and not n[2])
+        ax.plot([r[x] for _, r in sweep], [y(r) for _, r in sweep], 'o-', color=colour, label=family)
+        for s, r in sweep:
+            ax.annotate(f's {s:g}', (r[x], y(r)), fontsize=7, xytext=(3, 3), textcoords='offset points')
+        for (fam, s, variant), r in runs:
+            if fam != family or not variant:
+                continue
+            m = variant_marker.setdefault(variant, next(markers))
+            ax.plot([r[x]], [y(r)], m, color=colour, mfc='none', ms=8,
+                    label=f'{family} s {s:g} {variant}')

@@ -170,6 +170,12 @@ TEST(pathLineControl, badInput)
     EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); speed 1; interpretation push;").find("push"),
               std::string::npos);
     EXPECT_NE(err("type steer;").find("Unknown control type steer"), std::string::npos);
+    const std::string line = "type pathLine; points ((0 0 0) (1 0 0)); speed 1; ";
+    const std::string badLength = err(line + "length adaptive;");
+    EXPECT_NE(badLength.find("adaptive"), std::string::npos) << badLength;
+    EXPECT_NE(badLength.find("contourDensity"), std::string::npos) << badLength;
+    EXPECT_NE(err(line + "epsilon 2;").find("epsilon"), std::string::npos);
+    EXPECT_NE(err(line + "stretch 0.5;").find("stretch must be >= 1"), std::string::npos);
     EXPECT_NE(err("type keyFrame; target { type reebGraph; levels 4; frames ({ time 0; surface missing.stl; }"
                   " { time 1; surface missing.stl; }); }").find("missing.stl"), std::string::npos);
     EXPECT_NE(err("type keyFrame; target { type reebGraph; levels 4; frames ({ time 1; surface a.stl; }"

@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import write_csv  # noqa: E402
-from analysis import family_colour, solver_seconds, with_cost  # noqa: E402
+from analysis import family_colour, run_name, solver_seconds, tradeoff, with_cost  # noqa: E402
 
 runs = sys.argv[1]
 FRAMES = (1.0, 2.0)
@@ -56,8 +56,9 @@ for r in summary:
 
 fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
 for name, d in data.items():
-    ax[0].plot(d[:, 0], d[:, 2], color=family_colour(name, data), label=name)
-    ax[1].plot(d[:, 0], d[:, 4], color=family_colour(name, data), label=name)
+    style = '--' if name != 'none' and run_name(name)[2] else '-'
+    ax[0].plot(d[:, 0], d[:, 2], style, color=family_colour(name, data), label=name)
+    ax[1].plot(d[:, 0], d[:, 4], style, color=family_colour(name, data), label=name)
 for a, title in zip(ax[:2], ('fraction of the fluid inside the next frame',
                              "coverage of the next frame's volume")):
     for tf in FRAMES:
@@ -66,14 +67,7 @@ for a, title in zip(ax[:2], ('fraction of the fluid inside the next frame',
     a.set_xlabel('t [s] (frames at 1 s: bar, 2 s: ring)')
     a.grid(alpha=0.3)
 ax[0].legend(fontsize=7)
-for kind, c in (('force', 'tab:blue'), ('velocity', 'tab:red')):
-    fam = sorted((r for r in summary if r['run'].startswith(kind)),
-                 key=lambda r: float(r['run'].split('-s')[1]))
-    ax[2].plot([r['peakDensityError'] for r in fam], [1 - r['meanInside'] for r in fam], 'o-',
-               color=c, label=kind)
-    for r in fam:
-        ax[2].annotate('s ' + r['run'].split('-s')[1], (r['peakDensityError'], 1 - r['meanInside']),
-                       fontsize=7, xytext=(3, 3), textcoords='offset points')
+tradeoff(ax[2], summary, 'peakDensityError', lambda r: 1 - r['meanInside'])
 none = next(r for r in summary if r['run'] == 'none')
 ax[2].plot([none['peakDensityError']], [1 - none['meanInside']], 'ks', label='none')
 ax[2].set_xlabel('peak density error max(rho/rho0 - 1) (realism: lower is better)')

@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
-from analysis import family_colour, solver_seconds, with_cost  # noqa: E402
+from analysis import family_colour, run_name, solver_seconds, tradeoff, with_cost  # noqa: E402
 
 runs, pathVtk = sys.argv[1], sys.argv[2]
 RHO0, TUBE, START = 1000.0, 0.05, 0.1
@@ -90,7 +90,7 @@ for r in summary:
 
 fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
 for name, s in series.items():
-    style = '--' if 'coarse' in name else '-'
+    style = '--' if name != 'none' and run_name(name)[2] else '-'
     ax[0].plot([r['time'] for r in s], [r['pathDistance'] for r in s], style, color=family_colour(name, series), label=name)
     ax[1].plot([r['time'] for r in s], [r['inTube'] for r in s], style, color=family_colour(name, series), label=name)
 ax[0].set_title('mean distance of the fluid to the path [m]', fontsize=10)
@@ -99,17 +99,7 @@ for a in ax[:2]:
     a.set_xlabel('t [s]')
     a.grid(alpha=0.3)
 ax[0].legend(fontsize=7)
-for kind, colour in (('force', 'tab:blue'), ('velocity', 'tab:red')):
-    fam = [r for r in summary if r['run'].startswith(kind) and 'coarse' not in r['run']]
-    fam.sort(key=lambda r: float(r['run'].split('-s')[1]))
-    ax[2].plot([r['peakDensityError'] for r in fam], [r['meanLag'] for r in fam], 'o-',
-               color=colour, label=kind)
-    for r in fam:
-        ax[2].annotate('s ' + r['run'].split('-s')[1], (r['peakDensityError'], r['meanLag']),
-                       fontsize=7, xytext=(3, 3), textcoords='offset points')
-    co = [r for r in summary if r['run'].startswith(kind) and 'coarse' in r['run']]
-    ax[2].plot([r['peakDensityError'] for r in co], [r['meanLag'] for r in co], 's',
-               color=colour, mfc='none', label=kind + ' coarse')
+tradeoff(ax[2], summary, 'peakDensityError', lambda r: r['meanLag'])
 ax[2].set_xlabel('peak density error max(rho/rho0 - 1) (realism: lower is better)')
 ax[2].set_ylabel('mean lag behind the control [m] (control: lower is better)')
 ax[2].set_title('control against realism (seed Figure 2-4, measured)', fontsize=10)

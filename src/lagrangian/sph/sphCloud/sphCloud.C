@@ -523,6 +523,11 @@ void Foam::sphCloud::computeAccelerations()
         smoothingLength_->setControl(control_->positions(), control_->lengths());
     }
     estimateDensity();
+    if (control_->active())
+    {
+        // The density weight of the control lengths, on the current lists
+        control_->adaptLengths(state_, *W_, grid_);
+    }
     eos_->correct(state_.rho, state_.p);
     if (boundary_->active())
     {

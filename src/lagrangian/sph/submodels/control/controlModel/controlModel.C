@@ -14,6 +14,14 @@ Foam::controlModel::interpretationNames
     { interpretation::velocity, "velocity" },
 });
 
+const Foam::Enum<Foam::controlModel::lengthType>
+Foam::controlModel::lengthTypeNames
+({
+    { lengthType::fixed, "fixed" },
+    { lengthType::contour, "contour" },
+    { lengthType::contourDensity, "contourDensity" },
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -31,7 +39,13 @@ Foam::controlModel::controlModel(const dictionary& dict, const fileName&)
     velocityGain_(dict.getOrDefault<scalar>("velocityGain", 0)),
     strength_(dict.getOrDefault<scalar>("strength", 0)),
     coverage_(dict.getOrDefault<bool>("coverage", true)),
-    coarse_(dict.getOrDefault<bool>("coarse", false))
+    coarse_(dict.getOrDefault<bool>("coarse", false)),
+    length_
+    (
+        lengthTypeNames.getOrDefault("length", dict, lengthType::contourDensity)
+    ),
+    epsilon_(dict.getOrDefault<scalar>("epsilon", -1)),
+    stretch_(dict.getOrDefault<scalar>("stretch", 2))
 {
     if (attraction_ < 0 || velocityGain_ < 0 || strength_ < 0)
     {
@@ -44,6 +58,18 @@ Foam::controlModel::controlModel(const dictionary& dict, const fileName&)
         FatalIOErrorInFunction(dict)
             << "h (the control kernel length) must be positive"
             << exit(FatalIOError);
+    }
+    if (dict.found("epsilon") && (epsilon_ < 0 || epsilon_ > 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "epsilon (the control lengths' density exponent) must be in"
+            << " [0, 1] (default 1/d), not " << epsilon_ << exit(FatalIOError);
+    }
+    if (stretch_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "stretch must be >= 1 (h_c within [h0_c/stretch, h0_c stretch]),"
+            << " not " << stretch_ << exit(FatalIOError);
     }
 }
 
@@ -135,6 +161,31 @@ void Foam::controlModel::forEachWeight
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::controlModel::adaptLengths
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    const cellGrid& grid
+)
+{
+    if (length_ != lengthType::contourDensity || x_.empty()) return;
+    const scalar epsilon = epsilon_ < 0 ? 1.0/s.nDim : epsilon_;
+    const scalar rhoG = average(s.rho);
+    scalarField rhoC(x_.size(), Zero);
+    forEachWeight
+    (
+        s, W, grid,
+        [&](const label c, const label i, const scalar w)
+        {
+            rhoC[c] += s.m[i]*w*W.W(0, h_[c]);
+        }
+    );
+    // An empty kernel takes the longest length (rho_c -> 0: w_d -> inf)
+    const scalarField wd(pow(max(rhoC/rhoG, VSMALL), -epsilon));
+    h_ *= min(max(wd, 1/stretch_), stretch_);
+}
+
 
 void Foam::controlModel::addAccelerations
 (

@@ -27,8 +27,21 @@ Description
     in the SPH sums, so control changes the fluid only through the terms
     above (and `none` leaves a run bit for bit as it was). Each starts at
     the fluid particle nearest to its model's first target point (seed
-    4.3); its kernel length h_c is `h` (default twice the fluid's mean h
-    at the start). They are written as a second cloud, `<cloud>Control`
+    4.3). Their kernel lengths h_c (`length`) follow the seed's pairing
+    of control and kernel length, contour and density (4.2, 4.5):
+      fixed           h_c = `h` (default twice the fluid's mean h at the
+                      start);
+      contour         keyFrame: the kernel fits its node's level contour
+                      (skeleton::contourWeight; `h` where a node has none);
+                      pathLine: `h` (a path has no contour);
+      contourDensity  (the default) the contour length h0_c times the
+                      density weight w_d = (rho_c/rho_g)^(-epsilon), rho_c
+                      the fluid's density at the control particle summed
+                      at h0_c, rho_g the fluid's mean density, clamped to
+                      [h0_c/stretch, h0_c stretch]: a control particle
+                      ahead of the fluid reaches further for it, one
+                      buried in it keeps its length.
+    They are written as a second cloud, `<cloud>Control`
     (positions, U, h), which ParaView shows with the fluid, and their
     starting points as <time>/uniform/<cloud>ControlOrigins, which a
     restart reads back.
@@ -43,6 +56,9 @@ Description
             coverage        yes;
             coarse          no;
             h               0.01;       // control kernel length
+            length          contourDensity; // fixed contour contourDensity
+            epsilon         0.5;        // w_d exponent in [0, 1]; default 1/d
+            stretch         2;          // h_c within [h0_c/2, 2 h0_c]
         }
 
 SourceFiles
@@ -71,6 +87,9 @@ public:
     enum class interpretation { force, velocity };
     static const Enum<interpretation> interpretationNames;
 
+    enum class lengthType { fixed, contour, contourDensity };
+    static const Enum<lengthType> lengthTypeNames;
+
 protected:
 
     const dictionary dict_;
@@ -80,6 +99,9 @@ protected:
     const scalar strength_;
     const bool coverage_;
     const bool coarse_;
+    const lengthType length_;
+    const scalar epsilon_;
+    const scalar stretch_;
 
     //- Control particles: origin (where each started), position,
     //  velocity, kernel length
@@ -161,8 +183,18 @@ public:
         const vectorField& velocities() const { return U_; }
         const scalarField& lengths() const { return h_; }
         interpretation form() const { return interpretation_; }
+        lengthType lengthForm() const { return length_; }
 
     // Application to the fluid
+
+        //- contourDensity: scale the lengths set by move by w_d (move
+        //  resets them; the grid sorted for the current lists)
+        void adaptLengths
+        (
+            const sphFluidState& s,
+            const sphKernelTable& W,
+            const cellGrid& grid
+        );
 
         //- Force interpretation: add the control accelerations to s.a
         void addAccelerations

@@ -117,7 +117,7 @@ void Foam::controlModels::keyFrame::initialise
 )
 {
     // Kernel lengths that fit each node's level contour (in 2D, in the
-    // run's plane), unless the dictionary gives one
+    // run's plane), unless `length fixed`
     vector normal(Zero);
     if (s.emptyDir >= 0) normal[s.emptyDir] = 1;
     const scalar hDefault = defaultLength(s);
@@ -130,7 +130,7 @@ void Foam::controlModels::keyFrame::initialise
         {
             const label c = nodeIds_[f][k];
             nodeH_[f][k] =
-                dict_.found("h") || sk.nodes()[c].contours.empty()
+                length_ == lengthType::fixed || sk.nodes()[c].contours.empty()
               ? hDefault
               : sk.contourWeight(c, 1, 16, normal)/sphKernel::kappa;
         }

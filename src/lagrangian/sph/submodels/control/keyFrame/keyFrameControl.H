@@ -26,8 +26,9 @@ Description
 
     A control particle's kernel length fits its node's level contour: h_c
     = mean(rho_k)/kappa (skeleton::contourWeight, the contour model's
-    w_c R), interpolated along the track; `h` overrides it, and nodes
-    without contours take 2 x the fluid's mean h.
+    w_c R), interpolated along the track, then (by default) scaled by
+    the density weight (controlModel, `length`); `length fixed` takes `h`
+    instead, as do nodes without contours (default 2 x the fluid's mean h).
 
         control
         {

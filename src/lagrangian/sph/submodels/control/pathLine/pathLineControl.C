@@ -23,7 +23,8 @@ Foam::controlModels::pathLine::pathLine
 )
 :
     controlModel(dict, surfaceDir),
-    nParticles_(dict.getOrDefault<label>("particles", 1))
+    nParticles_(dict.getOrDefault<label>("particles", 1)),
+    hc_(0)
 {
     // The skeleton library's path: its checks, its spline
     const skeletonModels::pathLine path(dict, surfaceDir);
@@ -145,7 +146,7 @@ void Foam::controlModels::pathLine::initialise
         );
         origin_ = pointField(s.x, SubList<label>(order, n));
     }
-    h_.setSize(origin_.size(), defaultLength(s));
+    hc_ = defaultLength(s);
     move(t);
 }
 
@@ -161,6 +162,7 @@ void Foam::controlModels::pathLine::move(const scalar t)
     x_ = origin_ + (p - p0);
     U_.setSize(origin_.size());
     U_ = dsdt*tangent;
+    h_ = scalarField(origin_.size(), hc_);
 }
 
 

@@ -57,6 +57,9 @@ class pathLine
 
     const label nParticles_;
 
+    //- The control kernel length before its density weight
+    scalar hc_;
+
     //- Arc length and its rate at time t
     void arc(const scalar t, scalar& s, scalar& dsdt) const;
 
