@@ -1,8 +1,9 @@
 """Shared helpers of the tutorials' analysis scripts.
 
 clusters(x, link)            connected pieces of a point set, links < link
-solver_seconds(case)         sphFoam's WallTime in case/log.sphFoam
-with_cost(rows)              adds costRatio: seconds over the run 'none's
+solver_timing(case)          sphFoam's WallTime, particle-steps/s, control share
+with_cost(rows)              adds costRatio (seconds) and stepCostRatio (time
+                             per particle-step) over the run 'none's
 run_name(name)               ('force', 1.0, 'coarse') from 'force-s1-coarse'
 family_colour(name, names)   a run's colour: Blues for force-*, Reds for
                              velocity-* (darker: stronger s), black for none
@@ -15,17 +16,25 @@ import re
 import numpy as np
 
 
-def solver_seconds(case):
-    """The solver's own WallTime (the time loop) from case/log.sphFoam."""
+def solver_timing(case):
+    """The solver's own WallTime (the time loop), particle-steps per
+    second and the control model's share of the wall time, from
+    case/log.sphFoam: {'seconds': .., 'rate': .., 'controlShare': ..}."""
     log = open(os.path.join(case, 'log.sphFoam')).read()
-    return float(re.search(r'WallTime = ([0-9.eE+-]+) s', log).group(1))
+    control = re.search(r'Control: [0-9.eE+-]+ s of the wall time \(([0-9.eE+-]+) %\)', log)
+    return dict(seconds=float(re.search(r'WallTime = ([0-9.eE+-]+) s', log).group(1)),
+                rate=float(re.search(r'particle-steps/s = ([0-9.eE+-]+)', log).group(1)),
+                controlShare=float(control.group(1))/100 if control else 0.0)
 
 
 def with_cost(rows):
-    """Give each row (with 'run', 'seconds') costRatio against run 'none'."""
-    base = next(r['seconds'] for r in rows if r['run'] == 'none')
+    """Give each row (with 'run', 'seconds', 'rate') costRatio, its seconds
+    over the run 'none's, and stepCostRatio, its time per particle-step
+    over none's (fair where the runs take different steps)."""
+    base = next(r for r in rows if r['run'] == 'none')
     for r in rows:
-        r['costRatio'] = r['seconds']/base
+        r['costRatio'] = r['seconds']/base['seconds']
+        r['stepCostRatio'] = base['rate']/r['rate']
     return rows
 
 

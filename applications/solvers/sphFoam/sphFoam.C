@@ -88,8 +88,14 @@ int main(int argc, char *argv[])
         << cloud.state().size()*step/max(scalar(wallStart.elapsed()), SMALL)
         << "  particles lost = " << cloud.nLost()
         << "  neighbour lists built = " << cloud.nListBuilds()
-        << "  mass = " << cloud.totalMass() << nl
-        << "WallTime = " << scalar(wallStart.elapsed()) << " s" << nl;
+        << "  mass = " << cloud.totalMass() << nl;
+    if (cloud.control().active())
+    {
+        Info<< "Control: " << cloud.controlSeconds() << " s of the wall time ("
+            << 100*cloud.controlSeconds()/max(scalar(wallStart.elapsed()), SMALL)
+            << " %)" << nl;
+    }
+    Info<< "WallTime = " << scalar(wallStart.elapsed()) << " s" << nl;
 
     runTime.printExecutionTime(Info);
 

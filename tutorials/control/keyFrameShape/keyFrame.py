@@ -6,7 +6,9 @@ fraction of the fluid inside the frame being approached, its distance to
 it, the target's coverage, the density error and kinetic energy at every
 written time). Per run (summary.csv): inside fraction and coverage at each
 frame time after the first, their means (the control), the peak density
-error (the realism), the solver's seconds and their ratio to none's.
+error (the realism), the solver's seconds and particle-steps per second, and their ratios to
+none's (costRatio; stepCostRatio: time per particle-step), and the control
+model's share of the wall time (controlShare, from the solver's log).
 """
 import os
 import sys
@@ -18,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import write_csv  # noqa: E402
-from analysis import family_colour, run_name, solver_seconds, tradeoff, with_cost  # noqa: E402
+from analysis import family_colour, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
 
 runs = sys.argv[1]
 FRAMES = (1.0, 2.0)
@@ -31,7 +33,7 @@ for name in names:
     for t, f, ins, dist, cov, err, ke in d:
         rows.append(dict(run=name, time=t, frame=int(f), inside=ins, distance=dist,
                          coverage=cov, densityError=err, KE=ke))
-    r = dict(run=name, seconds=solver_seconds(os.path.join(runs, name)),
+    r = dict(run=name, **solver_timing(os.path.join(runs, name)),
              peakDensityError=d[:, 5].max())
     for k, tf in enumerate(FRAMES):
         row = d[np.argmin(np.abs(d[:, 0] - tf))]
@@ -45,13 +47,13 @@ with_cost(summary)
 write_csv('metrics.csv', rows, ['run', 'time', 'frame', 'inside', 'distance', 'coverage',
                                 'densityError', 'KE'], 5)
 cols = ['run', 'inside1', 'coverage1', 'inside2', 'coverage2', 'meanInside', 'meanCoverage',
-        'peakDensityError', 'seconds', 'costRatio']
+        'peakDensityError', 'seconds', 'costRatio', 'rate', 'stepCostRatio', 'controlShare']
 write_csv('summary.csv', summary, cols, 4)
 print(f"{'run':>14} {'inside bar':>10} {'cover bar':>9} {'inside ring':>11} {'cover ring':>10} "
-      f"{'peak rho err':>12} {'seconds':>8} {'cost':>6}")
+      f"{'peak rho err':>12} {'seconds':>8} {'cost':>6} {'p-steps/s':>10} {'step cost':>9} {'control':>7}")
 for r in summary:
     print(f"{r['run']:>14} {r['inside1']:10.2f} {r['coverage1']:9.2f} {r['inside2']:11.2f} "
-          f"{r['coverage2']:10.2f} {r['peakDensityError']:12.4f} {r['seconds']:8.2f} {r['costRatio']:6.2f}")
+          f"{r['coverage2']:10.2f} {r['peakDensityError']:12.4f} {r['seconds']:8.2f} {r['costRatio']:6.2f} {r['rate']:10.3g} {r['stepCostRatio']:9.2f} {r['controlShare']:7.1%}")
 
 
 fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))

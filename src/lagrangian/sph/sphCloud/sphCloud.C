@@ -1,5 +1,6 @@
 #include "sphCloud.H"
 #include "wallSampler.H"
+#include "clockValue.H"
 
 namespace Foam
 {
@@ -62,7 +63,8 @@ Foam::sphCloud::sphCloud
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
-    nListBuilds_(0)
+    nListBuilds_(0),
+    controlSeconds_(0)
 {
     if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
     {
@@ -519,14 +521,18 @@ void Foam::sphCloud::computeAccelerations()
 {
     if (control_->active())
     {
+        const clockValue start(true);
         control_->move(mesh_.time().value());
         smoothingLength_->setControl(control_->positions(), control_->lengths());
+        controlSeconds_ += start.elapsed();
     }
     estimateDensity();
     if (control_->active())
     {
         // The density weight of the control lengths, on the current lists
+        const clockValue start(true);
         control_->adaptLengths(state_, *W_, grid_);
+        controlSeconds_ += start.elapsed();
     }
     eos_->correct(state_.rho, state_.p);
     if (boundary_->active())
@@ -557,7 +563,9 @@ void Foam::sphCloud::computeAccelerations()
      && control_->form() == controlModel::interpretation::force
     )
     {
+        const clockValue start(true);
         control_->addAccelerations(state_, *W_, grid_, eos_->rho0());
+        controlSeconds_ += start.elapsed();
     }
     if (state_.emptyDir >= 0)
     {
@@ -637,7 +645,9 @@ void Foam::sphCloud::evolve(const scalar dt)
     )
     {
         // The step's last computeAccelerations moved the control to t
+        const clockValue start(true);
         control_->constrainVelocities(state_, *W_, grid_);
+        controlSeconds_ += start.elapsed();
         if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }
 

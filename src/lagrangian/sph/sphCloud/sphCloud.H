@@ -118,6 +118,9 @@ private:
     //- Times the neighbour lists were built
     label nListBuilds_;
 
+    //- Wall seconds spent in the control model (its cost, printed)
+    scalar controlSeconds_;
+
     // Private member functions
 
         //- Fill the arrays from the particles read
@@ -204,6 +207,7 @@ public:
         label nDim() const { return state_.nDim; }
         label nLost() const { return nLost_; }
         label nListBuilds() const { return nListBuilds_; }
+        scalar controlSeconds() const { return controlSeconds_; }
 
 
     // Evolution

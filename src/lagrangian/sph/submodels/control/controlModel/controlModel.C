@@ -129,19 +129,20 @@ Foam::tmp<Foam::vectorField> Foam::controlModel::smoothedVelocity
 }
 
 
-template<class Visit>
-void Foam::controlModel::forEachWeight
+Foam::controlModel::weightLists Foam::controlModel::weights
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    const cellGrid& grid,
-    const Visit& visit
+    const cellGrid& grid
 ) const
 {
     // The grid was sorted when the lists were built; particles have moved
     // less than the lists' skin since
     const scalar margin = (s.listKappa - W.kappa)*max(s.h);
-    forAll(x_, c)
+    weightLists wl(x_.size());
+    const label nc = x_.size();
+    #pragma omp parallel for schedule(dynamic, 1)
+    for (label c = 0; c < nc; ++c)
     {
         const point& xc = x_[c];
         const scalar hc = h_[c];
@@ -153,10 +154,29 @@ void Foam::controlModel::forEachWeight
             [&](const label i)
             {
                 const scalar w = W.W(mag(s.x[i] - xc), hc)/W0;
-                if (w > 0) visit(c, i, w);
+                if (w > 0) wl[c].emplace_back(i, w);
             }
         );
     }
+    return wl;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::controlModel::density
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    const weightLists& wl
+) const
+{
+    tmp<scalarField> trho(new scalarField(wl.size(), Zero));
+    scalarField& rho = trho.ref();
+    forAll(wl, c)
+    {
+        const scalar W0 = W.W(0, h_[c]);
+        for (const auto& [i, w] : wl[c]) rho[c] += s.m[i]*w*W0;
+    }
+    return trho;
 }
 
 
@@ -172,15 +192,7 @@ void Foam::controlModel::adaptLengths
     if (length_ != lengthType::contourDensity || x_.empty()) return;
     const scalar epsilon = epsilon_ < 0 ? 1.0/s.nDim : epsilon_;
     const scalar rhoG = average(s.rho);
-    scalarField rhoC(x_.size(), Zero);
-    forEachWeight
-    (
-        s, W, grid,
-        [&](const label c, const label i, const scalar w)
-        {
-            rhoC[c] += s.m[i]*w*W.W(0, h_[c]);
-        }
-    );
+    const scalarField rhoC(density(s, W, weights(s, W, grid)));
     // An empty kernel takes the longest length (rho_c -> 0: w_d -> inf)
     const scalarField wd(pow(max(rhoC/rhoG, VSMALL), -epsilon));
     h_ *= min(max(wd, 1/stretch_), stretch_);
@@ -195,35 +207,27 @@ void Foam::controlModel::addAccelerations
     const scalar rho0
 ) const
 {
+    const weightLists wl(weights(s, W, grid));
     // Coverage of each control particle by the fluid
     scalarField k(x_.size(), 1);
     if (coverage_ && attraction_ > 0)
     {
-        scalarField rhoC(x_.size(), Zero);
-        forEachWeight
-        (
-            s, W, grid,
-            [&](const label c, const label i, const scalar w)
-            {
-                rhoC[c] += s.m[i]*w*W.W(0, h_[c]);
-            }
-        );
-        k = 1 - min(rhoC/rho0, scalar(1));
+        k = 1 - min(density(s, W, wl)/rho0, scalar(1));
     }
     tmp<vectorField> tv;
     if (coarse_ && velocityGain_ > 0) tv = smoothedVelocity(s, W);
     const vectorField& v = coarse_ && velocityGain_ > 0 ? tv() : s.U;
-    forEachWeight
-    (
-        s, W, grid,
-        [&](const label c, const label i, const scalar w)
+    // Serial, in a fixed order: the sums are the same bit for bit each run
+    forAll(wl, c)
+    {
+        for (const auto& [i, w] : wl[c])
         {
             const vector d = x_[c] - s.x[i];
             const scalar r = mag(d);
             if (r > VSMALL) s.a[i] += attraction_*k[c]*w*d/r;
             s.a[i] += velocityGain_*w*(U_[c] - v[i]);
         }
-    );
+    }
 }
 
 
@@ -237,15 +241,15 @@ void Foam::controlModel::constrainVelocities
     const label n = s.size();
     scalarField wSum(n, Zero);
     vectorField wU(n, Zero);
-    forEachWeight
-    (
-        s, W, grid,
-        [&](const label c, const label i, const scalar w)
+    const weightLists wl(weights(s, W, grid));
+    forAll(wl, c)
+    {
+        for (const auto& [i, w] : wl[c])
         {
             wSum[i] += w;
             wU[i] += w*U_[c];
         }
-    );
+    }
     tmp<vectorField> tv;
     if (coarse_) tv = smoothedVelocity(s, W);
     for (label i = 0; i < n; ++i)

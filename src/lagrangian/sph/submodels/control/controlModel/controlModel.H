@@ -76,6 +76,8 @@ SourceFiles
 #include "sphFluidState.H"
 #include "sphKernelTable.H"
 #include "cellGrid.H"
+#include <vector>
+#include <utility>
 
 namespace Foam
 {
@@ -126,15 +128,22 @@ protected:
         const sphKernelTable& W
     ) const;
 
-    //- For each control particle, visit (i, w_ic) of every fluid particle
-    //  within its support
-    template<class Visit>
-    void forEachWeight
+    //- Per control particle c, (i, w_ic) of every fluid particle within
+    //  its support (found in parallel over c, in a fixed order)
+    typedef List<std::vector<std::pair<label, scalar>>> weightLists;
+    weightLists weights
     (
         const sphFluidState& s,
         const sphKernelTable& W,
-        const cellGrid& grid,
-        const Visit& visit
+        const cellGrid& grid
+    ) const;
+
+    //- The fluid's density at each control particle, sum_i m_i W(r, h_c)
+    tmp<scalarField> density
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const weightLists& wl
     ) const;
 
 public:

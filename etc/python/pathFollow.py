@@ -1,5 +1,6 @@
-"""Control metrics and the control-against-realism chart of pathFollow.
-Usage: pathFollow.py RUNS PATH_VTK
+"""Control metrics and the control-against-realism chart of the path
+tutorials (tutorials/control/pathFollow, helixFollow), in 2D or 3D.
+Usage: pathFollow.py RUNS PATH_VTK [START]
 
 At every write time of every run (RUNS/<name>):
   pathDistance  mean distance of the fluid particles to the path (the
@@ -9,8 +10,11 @@ At every write time of every run (RUNS/<name>):
                 particles' centroid (where control wants the fluid)
   densityError  max(rho/rho0 - 1) (compression), KE the kinetic energy
 Per run (summary.csv): the time means of lag and pathDistance from the
-control's start (0.1 s), the end values, the peak density error, the
-solver's seconds and their ratio to the uncontrolled run's.
+control's start (START, default 0.1 s), the end values, the peak density error, the
+solver's seconds and particle-steps per second (rate), their ratios to
+the uncontrolled run's (costRatio, stepCostRatio: time per particle-step)
+and the control model's share of the wall time (controlShare, from the
+solver's log).
 """
 import os
 import re
@@ -23,17 +27,18 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
-from analysis import family_colour, run_name, solver_seconds, tradeoff, with_cost  # noqa: E402
+from analysis import family_colour, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
 
 runs, pathVtk = sys.argv[1], sys.argv[2]
-RHO0, TUBE, START = 1000.0, 0.05, 0.1
+START = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+RHO0, TUBE = 1000.0, 0.05
 
 
 def vtk_points(path):
     text = open(path).read()
     m = re.search(r'POINTS\s+(\d+)\s+\w+\s', text)
     n = int(m.group(1))
-    return np.array(text[m.end():].split()[:3*n], float).reshape(n, 3)[:, :2]
+    return np.array(text[m.end():].split()[:3*n], float).reshape(n, 3)
 
 
 P = vtk_points(pathVtk)
@@ -48,7 +53,7 @@ def distance_to_path(x):
 
 
 rows, summary, series = [], [], {}
-names = sorted(n for n in os.listdir(runs) if os.path.isdir(os.path.join(runs, n)))
+names = sorted(n for n in os.listdir(runs) if os.path.isfile(os.path.join(runs, n, 'log.sphFoam')))
 for name in names:
     case = os.path.join(runs, name)
     s = []
@@ -56,12 +61,12 @@ for name in names:
         f = os.path.join(d, 'lagrangian', 'sph')
         if not os.path.isfile(os.path.join(f, 'positions')):
             continue
-        x = read_positions(os.path.join(f, 'positions'))[:, :2]
+        x = read_positions(os.path.join(f, 'positions'))
         U = read_cloud_field(os.path.join(f, 'U'))
         m = read_cloud_field(os.path.join(f, 'mass'))
         rho = read_cloud_field(os.path.join(f, 'rho'))
         c = os.path.join(d, 'lagrangian', 'sphControl', 'positions')
-        lag = (np.linalg.norm(x.mean(0) - read_positions(c)[:, :2].mean(0))
+        lag = (np.linalg.norm(x.mean(0) - read_positions(c).mean(0))
                if os.path.isfile(c) else np.nan)
         dist = distance_to_path(x)
         r = dict(run=name, time=t, pathDistance=dist.mean(), inTube=float((dist < TUBE).mean()),
@@ -74,19 +79,19 @@ for name in names:
     summary.append(dict(run=name, meanLag=np.nanmean([r['lag'] for r in after]) if name != 'none' else np.nan,
                         meanPathDistance=np.mean([r['pathDistance'] for r in after]),
                         endInTube=s[-1]['inTube'], endPathDistance=s[-1]['pathDistance'],
-                        peakDensityError=max(r['densityError'] for r in s), seconds=solver_seconds(case)))
+                        peakDensityError=max(r['densityError'] for r in s), **solver_timing(case)))
 
 with_cost(summary)
 
 write_csv('control.csv', rows, ['run', 'time', 'pathDistance', 'inTube', 'lag', 'densityError', 'KE'], 5)
 cols = ['run', 'meanLag', 'meanPathDistance', 'endInTube', 'endPathDistance', 'peakDensityError',
-        'seconds', 'costRatio']
+        'seconds', 'costRatio', 'rate', 'stepCostRatio', 'controlShare']
 write_csv('summary.csv', summary, cols, 4)
 print(f"{'run':>22} {'mean lag':>9} {'path dist':>9} {'end in tube':>11} {'peak rho err':>12} "
-      f"{'seconds':>8} {'cost':>6}")
+      f"{'seconds':>8} {'cost':>6} {'p-steps/s':>10} {'step cost':>9} {'control':>7}")
 for r in summary:
     print(f"{r['run']:>22} {r['meanLag']:9.3f} {r['meanPathDistance']:9.3f} {r['endInTube']:11.2f} "
-          f"{r['peakDensityError']:12.3f} {r['seconds']:8.2f} {r['costRatio']:6.2f}")
+          f"{r['peakDensityError']:12.3f} {r['seconds']:8.2f} {r['costRatio']:6.2f} {r['rate']:10.3g} {r['stepCostRatio']:9.2f} {r['controlShare']:7.1%}")
 
 fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
 for name, s in series.items():
