@@ -7,6 +7,8 @@ with_cost(rows)              adds costRatio (seconds) and stepCostRatio (time
 run_name(name)               ('force', 1.0, 'coarse') from 'force-s1-coarse'
 family_colour(name, names)   a run's colour: Blues for force-*, Reds for
                              velocity-* (darker: stronger s), black for none
+print_table(rows, cols)      rows as a text table, cols (key, header, format)
+COST_COLUMNS                 the cost columns of with_cost/solver_timing
 tradeoff(ax, rows, x, y)     control against realism: each family's sweep
                              as a line, its variants as open markers
 """
@@ -36,6 +38,20 @@ def with_cost(rows):
         r['costRatio'] = r['seconds']/base['seconds']
         r['stepCostRatio'] = base['rate']/r['rate']
     return rows
+
+
+COST_COLUMNS = [('seconds', 'seconds', '.2f'), ('costRatio', 'cost', '.2f'),
+                ('rate', 'p-steps/s', '.3g'), ('stepCostRatio', 'step cost', '.2f'),
+                ('controlShare', 'control', '.1%')]
+
+
+def print_table(rows, cols):
+    """Print rows (dicts) as a right-aligned table; cols: (key, header, format)."""
+    width = [max(len(h), 8) for _, h, _ in cols]
+    width[0] = max([width[0]] + [len(str(r[cols[0][0]])) for r in rows])
+    print(' '.join(f'{h:>{w}}' for (_, h, _), w in zip(cols, width)))
+    for r in rows:
+        print(' '.join(f'{r[k]:>{w}{f}}' for (k, _, f), w in zip(cols, width)))
 
 
 def clusters(x, link):

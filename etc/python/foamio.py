@@ -28,6 +28,12 @@ def time_dirs(case):
     return sorted(out)
 
 
+def cloud_times(case, cloud='sph'):
+    """(time, path of <time>/lagrangian/<cloud>) where the cloud was written."""
+    return [(t, os.path.join(d, 'lagrangian', cloud)) for t, d in time_dirs(case)
+            if os.path.isfile(os.path.join(d, 'lagrangian', cloud, 'positions'))]
+
+
 def _list_body(text, start):
     """The '( ... )' list that starts at or after index start, as text."""
     i = text.index('(', start)

@@ -26,8 +26,8 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
-from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
-from analysis import family_colour, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
+from foamio import cloud_times, read_positions, read_cloud_field, write_csv  # noqa: E402
+from analysis import COST_COLUMNS, family_colour, print_table, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
 
 runs, pathVtk = sys.argv[1], sys.argv[2]
 START = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
@@ -57,15 +57,12 @@ names = sorted(n for n in os.listdir(runs) if os.path.isfile(os.path.join(runs, 
 for name in names:
     case = os.path.join(runs, name)
     s = []
-    for t, d in time_dirs(case):
-        f = os.path.join(d, 'lagrangian', 'sph')
-        if not os.path.isfile(os.path.join(f, 'positions')):
-            continue
+    for t, f in cloud_times(case):
         x = read_positions(os.path.join(f, 'positions'))
         U = read_cloud_field(os.path.join(f, 'U'))
         m = read_cloud_field(os.path.join(f, 'mass'))
         rho = read_cloud_field(os.path.join(f, 'rho'))
-        c = os.path.join(d, 'lagrangian', 'sphControl', 'positions')
+        c = os.path.join(os.path.dirname(f), 'sphControl', 'positions')
         lag = (np.linalg.norm(x.mean(0) - read_positions(c).mean(0))
                if os.path.isfile(c) else np.nan)
         dist = distance_to_path(x)
@@ -84,14 +81,12 @@ for name in names:
 with_cost(summary)
 
 write_csv('control.csv', rows, ['run', 'time', 'pathDistance', 'inTube', 'lag', 'densityError', 'KE'], 5)
-cols = ['run', 'meanLag', 'meanPathDistance', 'endInTube', 'endPathDistance', 'peakDensityError',
-        'seconds', 'costRatio', 'rate', 'stepCostRatio', 'controlShare']
+cols = ['run', 'meanLag', 'meanPathDistance', 'endInTube', 'endPathDistance', 'peakDensityError']
+cols += [k for k, _, _ in COST_COLUMNS]
 write_csv('summary.csv', summary, cols, 4)
-print(f"{'run':>22} {'mean lag':>9} {'path dist':>9} {'end in tube':>11} {'peak rho err':>12} "
-      f"{'seconds':>8} {'cost':>6} {'p-steps/s':>10} {'step cost':>9} {'control':>7}")
-for r in summary:
-    print(f"{r['run']:>22} {r['meanLag']:9.3f} {r['meanPathDistance']:9.3f} {r['endInTube']:11.2f} "
-          f"{r['peakDensityError']:12.3f} {r['seconds']:8.2f} {r['costRatio']:6.2f} {r['rate']:10.3g} {r['stepCostRatio']:9.2f} {r['controlShare']:7.1%}")
+print_table(summary, [('run', 'run', ''), ('meanLag', 'mean lag', '.3f'),
+                      ('meanPathDistance', 'path dist', '.3f'), ('endInTube', 'end in tube', '.2f'),
+                      ('peakDensityError', 'peak rho err', '.3f')] + COST_COLUMNS)
 
 fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
 for name, s in series.items():

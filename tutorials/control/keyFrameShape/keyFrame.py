@@ -20,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import write_csv  # noqa: E402
-from analysis import family_colour, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
+from analysis import COST_COLUMNS, family_colour, print_table, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
 
 runs = sys.argv[1]
 FRAMES = (1.0, 2.0)
@@ -47,13 +47,12 @@ with_cost(summary)
 write_csv('metrics.csv', rows, ['run', 'time', 'frame', 'inside', 'distance', 'coverage',
                                 'densityError', 'KE'], 5)
 cols = ['run', 'inside1', 'coverage1', 'inside2', 'coverage2', 'meanInside', 'meanCoverage',
-        'peakDensityError', 'seconds', 'costRatio', 'rate', 'stepCostRatio', 'controlShare']
+        'peakDensityError'] + [k for k, _, _ in COST_COLUMNS]
 write_csv('summary.csv', summary, cols, 4)
-print(f"{'run':>14} {'inside bar':>10} {'cover bar':>9} {'inside ring':>11} {'cover ring':>10} "
-      f"{'peak rho err':>12} {'seconds':>8} {'cost':>6} {'p-steps/s':>10} {'step cost':>9} {'control':>7}")
-for r in summary:
-    print(f"{r['run']:>14} {r['inside1']:10.2f} {r['coverage1']:9.2f} {r['inside2']:11.2f} "
-          f"{r['coverage2']:10.2f} {r['peakDensityError']:12.4f} {r['seconds']:8.2f} {r['costRatio']:6.2f} {r['rate']:10.3g} {r['stepCostRatio']:9.2f} {r['controlShare']:7.1%}")
+print_table(summary, [('run', 'run', ''), ('inside1', 'inside bar', '.2f'),
+                      ('coverage1', 'cover bar', '.2f'), ('inside2', 'inside ring', '.2f'),
+                      ('coverage2', 'cover ring', '.2f'), ('peakDensityError', 'peak rho err', '.4f')]
+            + COST_COLUMNS)
 
 
 fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))

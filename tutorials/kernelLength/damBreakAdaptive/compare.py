@@ -13,7 +13,7 @@ root = os.environ['SPH_PROJECT_DIR']
 sys.path.insert(0, os.path.join(root, 'tutorials', 'damBreak', 'scripts'))
 sys.path.insert(0, os.path.join(root, 'etc', 'python'))
 import compareFronts as cf  # noqa: E402
-from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
+from foamio import cloud_times, read_positions, read_cloud_field, write_csv  # noqa: E402
 
 cases = sys.argv[1]
 eT, eZ = cf.read_experiment()[cf.PRIMARY]
@@ -27,10 +27,7 @@ for model in ('fixed', 'adaptive', 'gated', 'gradH', 'contourDensityH0'):
     raw, aligned, _ = cf.rms_errors(T, Z, eT, eZ, L - 0.1, tmax)
     # The thin tip: particles within a/4 of the front, at each write
     tip = []
-    for t, d in time_dirs(case):
-        f = os.path.join(d, 'lagrangian', 'sph')
-        if not os.path.exists(os.path.join(f, 'positions')):
-            continue
+    for t, f in cloud_times(case):
         x = read_positions(os.path.join(f, 'positions'))
         h = read_cloud_field(os.path.join(f, 'h'))
         front = np.interp(t*np.sqrt(2*cf.G/cf.A), T, Z)*cf.A
