@@ -1,5 +1,6 @@
 """Shared helpers of the tutorials' analysis scripts.
 
+components(n, edges)         connected pieces of a graph (union-find)
 clusters(x, link)            connected pieces of a point set, links < link
 solver_timing(case)          sphFoam's WallTime, particle-steps/s, control share
 with_cost(rows)              adds costRatio (seconds) and stepCostRatio (time
@@ -9,8 +10,8 @@ family_colour(name, names)   a run's colour: Blues for force-*, Reds for
                              velocity-* (darker: stronger s), black for none
 print_table(rows, cols)      rows as a text table, cols (key, header, format)
 COST_COLUMNS                 the cost columns of with_cost/solver_timing
-tradeoff(ax, rows, x, y)     control against realism: each family's sweep
-                             as a line, its variants as open markers
+tradeoff(ax, rows, x, y, ylabel)  control against realism: each family's
+                             sweep as a line, its variants as open markers
 """
 import os
 import re
@@ -54,9 +55,8 @@ def print_table(rows, cols):
         print(' '.join(f'{r[k]:>{w}{f}}' for (k, _, f), w in zip(cols, width)))
 
 
-def clusters(x, link):
-    """Number of connected pieces of the points x, linked when closer than link."""
-    n = len(x)
+def components(n, edges):
+    """Number of connected pieces of a graph on n nodes (union-find)."""
     parent = list(range(n))
 
     def find(i):
@@ -64,10 +64,15 @@ def clusters(x, link):
             parent[i] = parent[parent[i]]
             i = parent[i]
         return i
-    d = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2)
-    for i, j in zip(*np.nonzero(np.triu(d < link, 1))):
+    for i, j in edges:
         parent[find(i)] = find(j)
     return len({find(i) for i in range(n)})
+
+
+def clusters(x, link):
+    """Number of connected pieces of the points x, linked when closer than link."""
+    d = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2)
+    return components(len(x), zip(*np.nonzero(np.triu(d < link, 1))))
 
 
 def run_name(name):
@@ -89,9 +94,11 @@ def family_colour(name, names):
     return plt.get_cmap('Blues' if family == 'force' else 'Reds')(0.3 + 0.7*k)
 
 
-def tradeoff(ax, rows, x, y):
-    """Plot y(row) against row[x] for every run but none: each family's
-    strength sweep as a line (annotated s), each variant as open markers."""
+def tradeoff(ax, rows, x, y, ylabel):
+    """The control-against-realism chart (the seed's Figure 2-4): y(row)
+    against row[x] for every run, each family's strength sweep as a line
+    (annotated s), its variants as open markers, none (if y is finite) as
+    a black square."""
     colours = {'force': 'tab:blue', 'velocity': 'tab:red'}
     markers = iter('sD^v<>')
     variant_marker = {}
@@ -107,3 +114,11 @@ def tradeoff(ax, rows, x, y):
             m = variant_marker.setdefault(variant, next(markers))
             ax.plot([r[x]], [y(r)], m, color=colour, mfc='none', ms=8,
                     label=f'{family} s {s:g} {variant}')
+    none = [r for r in rows if r['run'] == 'none' and np.isfinite(y(r))]
+    if none:
+        ax.plot([none[0][x]], [y(none[0])], 'ks', label='none')
+    ax.set_xlabel('peak density error max(rho/rho0 - 1) (realism: lower is better)')
+    ax.set_ylabel(ylabel + ' (control: lower is better)')
+    ax.set_title('control against realism (seed Figure 2-4, measured)', fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)

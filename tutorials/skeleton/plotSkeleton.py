@@ -24,6 +24,10 @@ import matplotlib.pyplot as plt
 from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.lines import Line2D
 
+PROJECT = os.environ.get('SPH_PROJECT_DIR', os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
+sys.path.insert(0, os.path.join(PROJECT, 'etc', 'python'))
+from analysis import components  # noqa: E402
+
 # skeleton::nodeType numbering in the VTK 'type' scalar
 TYPES = {0: ('end', 'tab:red'), 1: ('regular', 'tab:blue'),
          2: ('split', 'tab:green'), 3: ('merge', 'tab:purple')}
@@ -78,19 +82,6 @@ def skeleton_entries(case):
         r'(\w+)\s*\{([^{}]*?\bsurface\s+"?([^;"\s]+)"?\s*;[^{}]*)\}', text)]
 
 
-def n_components(n, edges):
-    parent = list(range(n))
-
-    def find(a):
-        while parent[a] != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-    for a, b in edges:
-        parent[find(a)] = find(b)
-    return len({find(a) for a in range(n)})
-
-
 def panel(ax, case, name, tris):
     out = os.path.join(case, 'postProcessing', 'skeleton', '0')
     nodes, edges, data = read_vtk(os.path.join(out, name + '_graph.vtk'))
@@ -112,7 +103,7 @@ def panel(ax, case, name, tris):
         s = kind == t
         ax.scatter(nodes[s, 0], nodes[s, 2], s=14 if t == 1 else 46,
                    c=colour, edgecolors='k', linewidths=0.5, zorder=4 + (t != 1))
-    nc = n_components(len(nodes), edges)
+    nc = components(len(nodes), edges)
     nl = len(edges) - len(nodes) + nc
     counts = ', '.join(f'{(kind == t).sum()} {TYPES[t][0]}' for t in (0, 2, 3))
     ax.set_title(f'{name}\n{len(nodes)} nodes, {len(edges)} edges, '

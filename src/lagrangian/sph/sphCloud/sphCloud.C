@@ -1,6 +1,5 @@
 #include "sphCloud.H"
 #include "wallSampler.H"
-#include "clockValue.H"
 
 namespace Foam
 {
@@ -521,18 +520,17 @@ void Foam::sphCloud::computeAccelerations()
 {
     if (control_->active())
     {
-        const clockValue start(true);
-        control_->move(mesh_.time().value());
-        smoothingLength_->setControl(control_->positions(), control_->lengths());
-        controlSeconds_ += start.elapsed();
+        timedControl([&]
+        {
+            control_->move(mesh_.time().value());
+            smoothingLength_->setControl(control_->positions(), control_->lengths());
+        });
     }
     estimateDensity();
     if (control_->active())
     {
         // The density weight of the control lengths, on the current lists
-        const clockValue start(true);
-        control_->adaptLengths(state_, *W_, grid_);
-        controlSeconds_ += start.elapsed();
+        timedControl([&]{ control_->adaptLengths(state_, *W_, grid_); });
     }
     eos_->correct(state_.rho, state_.p);
     if (boundary_->active())
@@ -563,9 +561,7 @@ void Foam::sphCloud::computeAccelerations()
      && control_->form() == controlModel::interpretation::force
     )
     {
-        const clockValue start(true);
-        control_->addAccelerations(state_, *W_, grid_, eos_->rho0());
-        controlSeconds_ += start.elapsed();
+        timedControl([&]{ control_->addAccelerations(state_, *W_, grid_, eos_->rho0()); });
     }
     if (state_.emptyDir >= 0)
     {
@@ -645,9 +641,7 @@ void Foam::sphCloud::evolve(const scalar dt)
     )
     {
         // The step's last computeAccelerations moved the control to t
-        const clockValue start(true);
-        control_->constrainVelocities(state_, *W_, grid_);
-        controlSeconds_ += start.elapsed();
+        timedControl([&]{ control_->constrainVelocities(state_, *W_, grid_); });
         if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }
 

@@ -47,6 +47,7 @@ SourceFiles
 #include "smoothingLengthModel.H"
 #include "sphIntegrator.H"
 #include "controlModel.H"
+#include "clockValue.H"
 #include "wallReflection.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
@@ -122,6 +123,15 @@ private:
     scalar controlSeconds_;
 
     // Private member functions
+
+        //- Run a control call, adding its wall time to controlSeconds_
+        template<class Call>
+        void timedControl(const Call& call)
+        {
+            const clockValue start(true);
+            call();
+            controlSeconds_ += start.elapsed();
+        }
 
         //- Fill the arrays from the particles read
         void readState();

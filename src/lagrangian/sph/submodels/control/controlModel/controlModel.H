@@ -192,7 +192,6 @@ public:
         const vectorField& velocities() const { return U_; }
         const scalarField& lengths() const { return h_; }
         interpretation form() const { return interpretation_; }
-        lengthType lengthForm() const { return length_; }
 
     // Application to the fluid
 
