@@ -1,20 +1,41 @@
 #include "readGravitationalAcceleration.H"
 
-const word cloudName(args.getOrDefault<word>("cloud", "sph"));
+// deltaT is the first step and maxDeltaT caps the adaptive one; both and
+// minDeltaT are checked here, before the cloud is built
+const dictionary& controlDict = runTime.controlDict();
+const scalar deltaT0 = controlDict.get<scalar>("deltaT");
+const scalar maxDeltaT =
+    controlDict.getOrDefault<scalar>("maxDeltaT", deltaT0);
+const label reportInterval =
+    controlDict.getOrDefault<label>("reportInterval", 1);
+
+// A step at or below minDeltaT (or not a number) means the run has become
+// unstable: stop with the last written time as the last good state
+const scalar minDeltaT = controlDict.getOrDefault<scalar>("minDeltaT", 0);
+
+if (!(deltaT0 > 0) || !(maxDeltaT > 0))
+{
+    FatalIOErrorInFunction(controlDict)
+        << (deltaT0 > 0 ? "maxDeltaT " : "deltaT ")
+        << (deltaT0 > 0 ? maxDeltaT : deltaT0)
+        << " must be positive: deltaT is the first step, maxDeltaT (default"
+        << " deltaT) the cap on the adaptive one" << exit(FatalIOError);
+}
+if (!(minDeltaT >= 0) || minDeltaT >= maxDeltaT)
+{
+    FatalIOErrorInFunction(controlDict)
+        << "minDeltaT " << minDeltaT << " must be in [0, maxDeltaT = "
+        << maxDeltaT << "): a step at or below it stops the run as unstable"
+        << exit(FatalIOError);
+}
+if (reportInterval < 1)
+{
+    FatalIOErrorInFunction(controlDict)
+        << "reportInterval " << reportInterval << " must be >= 1 (steps)"
+        << exit(FatalIOError);
+}
 
 Info<< "Constructing SPH cloud " << cloudName << nl << endl;
 sphCloud cloud(cloudName, mesh, g.value());
 
-// deltaT is the first step and maxDeltaT caps the adaptive one
-const scalar maxDeltaT =
-    runTime.controlDict().getOrDefault<scalar>
-    (
-        "maxDeltaT", runTime.controlDict().get<scalar>("deltaT")
-    );
-const label reportInterval =
-    runTime.controlDict().getOrDefault<label>("reportInterval", 1);
-
-// A step at or below minDeltaT (or not a number) means the run has become
-// unstable: stop with the last written time as the last good state
-const scalar minDeltaT =
-    runTime.controlDict().getOrDefault<scalar>("minDeltaT", 0);
+regimeMonitor regime;

@@ -11,6 +11,12 @@ Description
     at or below the controlDict's minDeltaT (default 0), or not a number,
     stops the run with a FatalIOError: nothing unstable is written.
 
+    Writes are crash-safe (safeTimeWrite: a time directory is complete or
+    absent); startFrom latestTime skips incomplete latest times left by
+    older runs (timeCompleteness). Warns once when the run leaves the
+    weakly compressible regime (Mach above 0.3, compression above 10 %).
+    Serial only for now: -parallel is refused.
+
 Usage
     sphFoam [-cloud name]
 
@@ -19,6 +25,10 @@ Usage
 #include "fvCFD.H"
 #include "sphCloud.H"
 #include "clockValue.H"
+#include "safeTimeWrite.H"
+#include "timeCompleteness.H"
+#include "regimeMonitor.H"
+#include "IFstream.H"
 
 int main(int argc, char *argv[])
 {
@@ -27,15 +37,56 @@ int main(int argc, char *argv[])
         "Weakly compressible SPH solver (cloud of sphParticles)"
     );
     argList::addOption("cloud", "name", "cloud name (default: sph)");
+    // Each processor would run its own part alone: refuse until parallel
+    // runs exist
+    argList::noParallel();
 
     #include "setRootCase.H"
+
+    const word cloudName(args.getOrDefault<word>("cloud", "sph"));
+
+    // A write killed half-way is discarded; older cases' incomplete latest
+    // times are moved aside before the Time picks its start
+    safeTimeWrite::discardUnfinished(args.path());
+    if
+    (
+        isFile(args.path()/"system"/"controlDict")
+     && dictionary(IFstream(args.path()/"system"/"controlDict")())
+       .getOrDefault<word>("startFrom", "") == "latestTime"
+    )
+    {
+        timeCompleteness::skipIncompleteLatest(args.path(), cloudName);
+    }
+
     #include "createTime.H"
+    timeCompleteness::checkStart(runTime, cloudName);
+    {
+        // The Time takes its value from the directory's name (timePrecision
+        // digits); the time dictionary has it to writePrecision: continue
+        // from that, so a restart steps through the same times
+        IOdictionary timeDict
+        (
+            IOobject
+            (
+                "time", runTime.timeName(), "uniform", runTime,
+                IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+            )
+        );
+        scalar value = 0;
+        if
+        (
+            timeDict.readIfPresent("value", value)
+         && Time::timeName(runTime.timeToUserTime(value)) == runTime.timeName()
+        )
+        {
+            runTime.setTime(value, runTime.timeIndex());
+        }
+    }
     #include "createMesh.H"
     #include "createFields.H"
 
     const clockValue wallStart(true);
     const scalar tStart = runTime.value();
-    const scalar tEnd = runTime.endTime().value();
     scalar lastProgress = 0;
     label step = 0;
 
@@ -69,18 +120,36 @@ int main(int argc, char *argv[])
                 << "  KE = " << cloud.kineticEnergy() << nl;
         }
 
-        // Progress with ETA at write times and every ~10 s of wall time
+        // Progress with ETA at write times and every ~10 s of wall time;
+        // stopAt nextWrite/writeNow leave no end time to measure against
         const scalar wall = wallStart.elapsed();
         if (runTime.writeTime() || wall - lastProgress > 10)
         {
             lastProgress = wall;
-            const scalar done = (runTime.value() - tStart)/(tEnd - tStart);
-            Info<< "Progress " << label(100*done) << " %  step " << step
-                << "  elapsed " << label(wall) << " s  ETA "
-                << label(done > 0 ? wall*(1 - done)/done : 0) << " s" << nl;
+            const scalar span = runTime.endTime().value() - tStart;
+            Info<< "Progress ";
+            if (span > 0 && span < 0.5*VGREAT)
+            {
+                const scalar done =
+                    min(max((runTime.value() - tStart)/span, scalar(0)), scalar(1));
+                Info<< label(100*done) << " %  step " << step << "  elapsed "
+                    << label(wall) << " s  ETA ";
+                if (done > 0) Info<< label(wall*(1 - done)/done) << " s" << nl;
+                else Info<< "unknown" << nl;
+            }
+            else
+            {
+                Info<< "step " << step << "  elapsed " << label(wall)
+                    << " s  (stopping at the next write)" << nl;
+            }
         }
 
+        regime.check(cloud, runTime.timeName());
+
+        // Staged: the time directory appears complete or not at all
+        safeTimeWrite staged(runTime);
         runTime.write();
+        staged.commit();
     }
 
     Info<< nl << "Steps = " << step
@@ -95,6 +164,7 @@ int main(int argc, char *argv[])
             << 100*cloud.controlSeconds()/max(scalar(wallStart.elapsed()), SMALL)
             << " %)" << nl;
     }
+    regime.summary();
     Info<< "WallTime = " << scalar(wallStart.elapsed()) << " s" << nl;
 
     runTime.printExecutionTime(Info);

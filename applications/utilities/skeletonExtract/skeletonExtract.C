@@ -9,7 +9,9 @@ Description
     for ParaView, next to foamToVTK's output. <time> is the start time, or
     each key frame's time for a key-frame target. Prints the node, edge and
     loop counts and the seconds each took (extraction, and reading and
-    checking the surface apart).
+    checking the surface apart). Every skeleton is extracted before any is
+    written, so a bad entry leaves no output behind; entries on the same
+    surface read it once.
 
         reeb   { type reebGraph;      surface shape.stl; levels 16; }
         simple { type levelCentroids; surface shape.stl; levels 16; }
@@ -28,6 +30,7 @@ Usage
 #include "skeletonModel.H"
 #include "skeletonSequence.H"
 #include "skeletonVtkWriter.H"
+#include <vector>
 
 using namespace Foam;
 
@@ -80,6 +83,11 @@ int main(int argc, char *argv[])
             << exit(FatalIOError);
     }
 
+    // Every skeleton is extracted before any is written: a bad entry
+    // leaves no output from the ones before it
+    PtrList<skeletonModel> models;
+    std::vector<skeleton> skeletons;
+    DynamicList<fileName> dirs;
     for (const entry& e : skeletonDict)
     {
         if (!e.isDict()) continue;
@@ -94,22 +102,24 @@ int main(int argc, char *argv[])
             {
                 // Each frame's share of reading and extracting them all
                 report(name + " frame " + Foam::name(i), seq.frame(i), -1, seconds/seq.size());
-                for (const fileName& f : skeletonVtkWriter::write(seq.frame(i), outDir/Time::timeName(seq.time(i))/name))
-                {
-                    Info<< "        wrote " << f << endl;
-                }
+                skeletons.push_back(seq.frame(i));
+                dirs.append(outDir/Time::timeName(seq.time(i))/name);
             }
         }
         else
         {
-            const autoPtr<skeletonModel> model = skeletonModel::New(dict, surfaceDir);
+            models.append(skeletonModel::New(dict, surfaceDir));
             const scalar readSeconds = clock.timeIncrement();
-            const skeleton s = model->extract();
-            report(name, s, readSeconds, clock.timeIncrement());
-            for (const fileName& f : skeletonVtkWriter::write(s, outDir/runTime.timeName()/name))
-            {
-                Info<< "        wrote " << f << endl;
-            }
+            skeletons.push_back(models.last().extract());
+            report(name, skeletons.back(), readSeconds, clock.timeIncrement());
+            dirs.append(outDir/runTime.timeName()/name);
+        }
+    }
+    for (size_t k = 0; k < skeletons.size(); ++k)
+    {
+        for (const fileName& f : skeletonVtkWriter::write(skeletons[k], dirs[k]))
+        {
+            Info<< "    wrote " << f << endl;
         }
     }
 

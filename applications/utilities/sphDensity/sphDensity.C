@@ -25,6 +25,9 @@ int main(int argc, char *argv[])
     argList::addOption("cloud", "name", "cloud name (default: sph)");
     argList::addOption("repeats", "N", "timed evaluations (default 5)");
 
+    // Serial only: each processor would see a part of the case alone
+    argList::noParallel();
+
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"

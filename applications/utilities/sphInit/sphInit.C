@@ -56,6 +56,9 @@ int main(int argc, char *argv[])
     argList::addNote("Seed an SPH cloud from system/sphInitDict");
     argList::addOption("cloud", "name", "cloud name (default: from dictionary or sph)");
 
+    // Serial only: each processor would see a part of the case alone
+    argList::noParallel();
+
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"

@@ -35,6 +35,9 @@ int main(int argc, char *argv[])
 {
     argList::addNote("Fraction inside, distance and coverage of key-frame targets");
     timeSelector::addOptions();
+    // Serial only: each processor would see a part of the case alone
+    argList::noParallel();
+
     #include "setRootCase.H"
     #include "createTime.H"
     instantList times = timeSelector::select0(runTime, args);

@@ -1,5 +1,7 @@
 #include "targetSurfaceCGAL.H"
 #include "OSspecific.H"
+#include <cfenv>
+#include <cmath>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
@@ -11,6 +13,22 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
 namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace
+{
+
+// OpenFOAM traps floating-point exceptions (FOAM_SIGFPE); CGAL's readers
+// and repair steps compute with whatever bytes a file holds. Traps off in
+// scope, flags cleared and traps restored after
+class fpeTrapsOff
+{
+    std::fenv_t env_;
+public:
+    fpeTrapsOff() { std::feholdexcept(&env_); }
+    ~fpeTrapsOff() { std::feclearexcept(FE_ALL_EXCEPT); std::fesetenv(&env_); }
+};
+
+} // End anonymous namespace
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -35,11 +53,24 @@ Foam::targetSurface::targetSurface
     {
         fail("no such file (surfaces are read from constant/triSurface)");
     }
+    const fpeTrapsOff noTraps;
     std::vector<cgal::Point> points;
     std::vector<std::vector<std::size_t>> polygons;
     if (!CGAL::IO::read_polygon_soup(file, points, polygons) || polygons.empty())
     {
         fail("cannot read triangles from it (STL, OBJ, OFF or PLY)");
+    }
+    for (const cgal::Point& p : points)
+    {
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+        {
+            fail("a vertex is not a finite number (a damaged file?)");
+        }
+        // Beyond this the AABB tree's squared distances overflow
+        if (std::abs(p.x()) > 1e100 || std::abs(p.y()) > 1e100 || std::abs(p.z()) > 1e100)
+        {
+            fail("a vertex lies beyond 1e100 (a damaged file?)");
+        }
     }
     // STL repeats every vertex per facet: merge before testing topology
     PMP::repair_polygon_soup(points, polygons);

@@ -110,13 +110,15 @@ Foam::sphCloud::sphCloud
     smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
     integrator_ = sphIntegrator::New(dict_.subDict("integrator"));
     control_ = controlModel::New(dict_, mesh.time().path()/mesh.time().constant()/"triSurface");
-    walls_.reset
-    (
-        new wallReflection
-        (
-            mesh, dict_.getOrDefault<scalar>("wallRestitution", 0)
-        )
-    );
+    const scalar restitution = dict_.getOrDefault<scalar>("wallRestitution", 0);
+    if (!(restitution >= 0) || restitution > 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "wallRestitution " << restitution << " is out of range [0, 1]:"
+            << " the share of the normal speed a particle keeps when it is"
+            << " reflected at a wall (default 0)" << exit(FatalIOError);
+    }
+    walls_.reset(new wallReflection(mesh, restitution));
 
     smoothingLength_->initialise(state_);
     if
@@ -147,6 +149,7 @@ Foam::sphCloud::sphCloud
         (
             gAverage(state_.m), eos_->rho0(), gAverage(state_.h)
         );
+    checkLengths(dx);
     boundary_->initialise(state_, *W_, dx, eos_->rho0());
 
     if (control_->active())
@@ -199,6 +202,36 @@ Foam::sphCloud::sphCloud
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::sphCloud::checkLengths(const scalar dx) const
+{
+    // The kernel support must fit in the tank, and the mean h/dx lie where
+    // a kernel has neighbours but no runaway cost (sphInit's hByDx range,
+    // widened for adapted lengths)
+    const scalar hMean = gAverage(state_.h), hMax = max(state_.h);
+    scalar extent = VGREAT;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mesh_.solutionD()[d] > 0) extent = min(extent, domain_.span()[d]);
+    }
+    if (sphKernel::kappa*hMax > extent)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "a kernel support kappa h = " << sphKernel::kappa*hMax
+            << " is wider than the tank (" << extent << " across): check h"
+            << " in smoothingLength or sphInitDict's hByDx" << exit(FatalIOError);
+    }
+    if (hMean/dx < 0.5 || hMean/dx > 4)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "mean h/dx = " << hMean/dx << " (h " << hMean << ", particle"
+            << " spacing " << dx << " from the mass) is out of range [0.5, 4]:"
+            << " below it particles have too few neighbours, above it the"
+            << " cost grows as (h/dx)^d for no gain. Check h in"
+            << " smoothingLength" << exit(FatalIOError);
+    }
+}
+
 
 void Foam::sphCloud::setGeometry()
 {
@@ -653,8 +686,6 @@ void Foam::sphCloud::evolve(const scalar dt)
     if (mesh_.time().writeTime())
     {
         storeParticles();
-        writeEulerian();
-        writeControl();
     }
 }
 
@@ -667,6 +698,14 @@ Foam::scalar Foam::sphCloud::maxDensityError() const
     scalar e = 0;
     for (const scalar rho : state_.rho) e = max(e, rho/rho0 - 1);
     return e;
+}
+
+
+Foam::scalar Foam::sphCloud::maxSpeed() const
+{
+    scalar v2 = 0;
+    for (const vector& U : state_.U) v2 = max(v2, magSqr(U));
+    return Foam::sqrt(v2);
 }
 
 

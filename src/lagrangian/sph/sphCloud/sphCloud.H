@@ -139,6 +139,10 @@ private:
         //- Set 2D/3D from the mesh
         void setGeometry();
 
+        //- Kernel lengths in range: support inside the tank, mean h/dx in
+        //  [0.5, 4] for fluid spacing dx; FatalIOError naming h otherwise
+        void checkLengths(const scalar dx) const;
+
         //- Cell sort, fluid and wall neighbour lists, when forced or when a
         //  particle has moved half the skin since they were built
         void updateNeighbours(const bool force = false);
@@ -252,6 +256,9 @@ public:
         //- max(rho/rho0 - 1): the largest compression
         scalar maxDensityError() const;
         scalar kineticEnergy() const;
+
+        //- max|U| over the fluid particles
+        scalar maxSpeed() const;
         scalar totalMass() const { return state_.totalMass(); }
         label nBoundary() const { return state_.xb.size(); }
 
@@ -263,6 +270,10 @@ public:
 
         //- Write alpha.sph, U.sph and p.sph on the mesh if asked
         void writeEulerian() const;
+
+        //- The particles' fields, the mesh fields and the control cloud:
+        //  everything a write time holds, written by runTime.write()
+        virtual void writeFields() const;
 
         //- Write the control particles as the cloud <name>Control
         //  (positions, U, h) and their starting points as

@@ -89,6 +89,14 @@ void Foam::sphCloud::storeParticles()
 }
 
 
+void Foam::sphCloud::writeFields() const
+{
+    Cloud<sphParticle>::writeFields();
+    writeEulerian();
+    writeControl();
+}
+
+
 void Foam::sphCloud::writeEulerian() const
 {
     if (!eulerianOutput_) return;

@@ -1,4 +1,5 @@
 #include "skeletonModel.H"
+#include <map>
 #include "targetSurface.H"
 #include "selectModel.H"
 
@@ -36,7 +37,16 @@ void Foam::skeletonModel::readSurface(const label defaultLevels)
     fileName name(dict_.get<fileName>("surface"));
     name.expand();
     const fileName file = name.isAbsolute() ? name : surfaceDir_/name;
-    surface_ = std::make_shared<const targetSurface>(file, dict_, "surface");
+    // Models on the same file share one surface while any of them lives
+    // (skeletonExtract keeps its models: each surface is read once)
+    static std::map<std::string, std::weak_ptr<const targetSurface>> cache;
+    std::weak_ptr<const targetSurface>& cached = cache[file];
+    surface_ = cached.lock();
+    if (!surface_)
+    {
+        surface_ = std::make_shared<const targetSurface>(file, dict_, "surface");
+        cached = surface_;
+    }
 }
 
 

@@ -33,6 +33,7 @@ void Foam::boundaryModels::adami2012::initialise
     const scalar dx = spacing(fluidSpacing);
     const scalar h = max(s.h);
     const scalar support = sphKernel::kappa*h;
+    checkMemory(dx, support, s.nDim);
     setParticles(s, wallSampler::layers(mesh_, dx, support, s.emptyDir, s.midPlane));
 
     // Dummy particles carry the fluid's lattice mass, scaled to their spacing

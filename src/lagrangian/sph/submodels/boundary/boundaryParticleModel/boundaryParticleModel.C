@@ -1,4 +1,6 @@
 #include "boundaryParticleModel.H"
+#include "wallSampler.H"
+#include "machineMemory.H"
 
 Foam::boundaryParticleModel::boundaryParticleModel
 (
@@ -8,6 +10,7 @@ Foam::boundaryParticleModel::boundaryParticleModel
 :
     boundaryModel(dict, mesh),
     mesh_(mesh),
+    dict_(dict),
     spacing_(dict.getOrDefault<scalar>("spacing", 0))
 {
     if (spacing_ < 0)
@@ -16,6 +19,36 @@ Foam::boundaryParticleModel::boundaryParticleModel
             << "spacing must be positive (or absent), not " << spacing_
             << exit(FatalIOError);
     }
+}
+
+
+void Foam::boundaryParticleModel::checkMemory
+(
+    const scalar dx,
+    const scalar thickness,
+    const label nDim
+) const
+{
+    // Wall area (2D: length in the plane), times the sampled thickness
+    scalar area = 0;
+    for (const label patchi : wallSampler::wallPatches(mesh_))
+    {
+        area += sum(mesh_.boundaryMesh()[patchi].magFaceAreas());
+    }
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mesh_.solutionD()[d] < 0) area /= mesh_.bounds().span()[d];
+    }
+    const double count = area*max(2*thickness, dx)/pow(dx, nDim);
+    // A lattice point's hash entry, its position and its wall-neighbour
+    // pairs: about 200 bytes
+    machineMemory::check
+    (
+        dict_, count, 200, "boundary particles",
+        "the wall layers are " + std::to_string(thickness) + " thick (a"
+        " kernel support) at spacing " + std::to_string(dx) + ": check the"
+        " fluid's h (smoothingLength) and the boundary spacing"
+    );
 }
 
 

@@ -5,7 +5,8 @@ Class
 Description
     The part every boundary model with boundary particles shares: the
     `spacing` keyword (default: the fluid spacing), placing the particles
-    (sorted on their own grid, h = the fluid's largest) and finding the
+    (sorted on their own grid, h = the fluid's largest), a memory estimate
+    before they are sampled, and finding the
     fluid's wall neighbours. akinci2012 and adami2012 differ only in where
     the particles go and how they push.
 
@@ -30,6 +31,7 @@ class boundaryParticleModel
 protected:
 
     const polyMesh& mesh_;
+    const dictionary dict_;
     const scalar spacing_;
     cellGrid grid_;
 
@@ -38,6 +40,11 @@ protected:
     {
         return spacing_ > 0 ? spacing_ : fluidSpacing;
     }
+
+    //- Refuse (FatalIOError) before sampling when particles at spacing dx
+    //  filling layers `thickness` thick on each side of the walls (0: one
+    //  layer) would not fit in the machine's available memory
+    void checkMemory(const scalar dx, const scalar thickness, const label nDim) const;
 
     //- Store xb in s, sorted by grid cell, with h = max fluid h
     void setParticles(sphFluidState& s, const pointField& xb);

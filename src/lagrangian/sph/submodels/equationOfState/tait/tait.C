@@ -16,11 +16,13 @@ Foam::equationsOfState::tait::tait(const dictionary& dict)
     equationOfState(dict),
     c0_(dict.get<scalar>("c0")),
     gamma_(dict.getOrDefault<scalar>("gamma", 7)),
-    B_(rho0_*c0_*c0_/gamma_)
+    B_(rho0_*c0_*c0_/max(gamma_, scalar(1)))
 {
-    if (c0_ <= 0 || gamma_ < 1)
+    // B's division is guarded above: the check below names the bad value
+    if (!(c0_ > 0) || !(gamma_ >= 1) || gamma_ > 20)
     {
         FatalIOErrorInFunction(dict)
-            << "c0 must be positive and gamma >= 1" << exit(FatalIOError);
+            << "c0 must be positive and gamma in [1, 20] (7 for water), not"
+            << " c0 " << c0_ << ", gamma " << gamma_ << exit(FatalIOError);
     }
 }

@@ -14,11 +14,28 @@ Foam::sphIntegrator::sphIntegrator(const dictionary& dict)
     forceFactor_(dict.getOrDefault<scalar>("forceFactor", 0.25)),
     viscousFactor_(dict.getOrDefault<scalar>("viscousFactor", 0.125))
 {
-    if (CFL_ <= 0 || forceFactor_ <= 0 || viscousFactor_ <= 0)
+    // Ranges: the stability study (README) ran CFL 0.2-6.4; the force and
+    // viscous factors are 0.25 and 0.125 in Monaghan (1992, 2005)
+    if (!(CFL_ > 0) || CFL_ > 6.4)
     {
         FatalIOErrorInFunction(dict)
-            << "CFL, forceFactor and viscousFactor must be positive"
+            << "CFL " << CFL_ << " is out of range (0, 6.4]: the stability"
+            << " study found every model stable to 1.6 and the dam break"
+            << " unstable from 3.2 (default 0.4)" << exit(FatalIOError);
+    }
+    if (!(forceFactor_ > 0) || forceFactor_ > 1 || !(viscousFactor_ > 0) || viscousFactor_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "forceFactor " << forceFactor_ << " and viscousFactor "
+            << viscousFactor_ << " must be in (0, 1] (defaults 0.25, 0.125)"
             << exit(FatalIOError);
+    }
+    if (CFL_ > stableCFL)
+    {
+        IOWarningInFunction(dict)
+            << "CFL " << CFL_ << " is above " << stableCFL << ", the largest"
+            << " at which every smoothing-length model stayed bounded in the"
+            << " stability study (the dam break fails from 3.2)" << endl;
     }
 }
 

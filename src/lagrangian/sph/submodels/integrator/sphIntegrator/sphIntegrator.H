@@ -35,6 +35,10 @@ class sphIntegrator
 
 public:
 
+    //- The largest CFL at which every smoothing-length model stayed
+    //  bounded in the stability study (README): above it, a warning
+    static constexpr scalar stableCFL = 1.6;
+
     TypeName("sphIntegrator");
 
     declareRunTimeSelectionTable

@@ -16,10 +16,10 @@ Foam::smoothingLengthModels::fixed::fixed(const dictionary& dict)
     smoothingLengthModel(dict),
     h_(dict.getOrDefault<scalar>("h", 0))
 {
-    if (h_ < 0)
+    if (dict.found("h") && !(h_ > 0))
     {
         FatalIOErrorInFunction(dict)
-            << "h must be positive (or absent), not " << h_
+            << "h must be positive (or absent: the seeded h), not " << h_
             << exit(FatalIOError);
     }
 }

@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::machineMemory
+
+Description
+    The memory this machine can still give (MemAvailable in /proc/meminfo),
+    and a check that refuses work which would not fit, with the figures,
+    before anything is allocated: a typo in a spacing or a kernel length
+    should be an error message, not the kernel's out-of-memory killer.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef machineMemory_H
+#define machineMemory_H
+
+#include "dictionary.H"
+#include "error.H"
+#include <fstream>
+#include <string>
+
+namespace Foam
+{
+
+class machineMemory
+{
+public:
+
+    //- Bytes available (0 if unknown: no check)
+    static double available()
+    {
+        std::ifstream is("/proc/meminfo");
+        std::string key;
+        double kB;
+        std::string unit;
+        while (is >> key >> kB >> unit)
+        {
+            if (key == "MemAvailable:") return kB*1024;
+        }
+        return 0;
+    }
+
+    //- FatalIOError in dict when count items of bytesEach exceed what is
+    //  available; what says what they are, why what caused them
+    static void check
+    (
+        const dictionary& dict,
+        const double count,
+        const double bytesEach,
+        const std::string& what,
+        const std::string& why
+    )
+    {
+        const double need = count*bytesEach, have = available();
+        if (have > 0 && need > have)
+        {
+            FatalIOErrorInFunction(dict)
+                << "about " << count << " " << what.c_str() << " would need "
+                << need/1073741824.0 << " GiB, above the "
+                << have/1073741824.0 << " GiB this machine has available: "
+                << why.c_str() << exit(FatalIOError);
+        }
+    }
+};
+
+} // End namespace Foam
+
+#endif

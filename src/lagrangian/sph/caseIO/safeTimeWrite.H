@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::safeTimeWrite
+
+Description
+    Crash-safe writing of a time directory: while in scope, everything the
+    case writes (runTime.write(), a cloud's write()) goes to the staging
+    folder <case>/.sphWrite/<time>; commit() then moves it into place with
+    rename(2), so a time directory is complete or absent whatever instant
+    the process is killed at. A time that already exists (sphInit's 0,
+    sphDensity's start time) is merged entry by entry: files by rename,
+    a cloud's folder (lagrangian/<cloud>) replaced as a whole so its
+    fields always belong together.
+
+    Works by redirecting Time's case name (as processor cases do), so any
+    object written through the Time goes to the staging folder.
+
+SourceFiles
+    safeTimeWrite.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef safeTimeWrite_H
+#define safeTimeWrite_H
+
+#include "Time.H"
+
+namespace Foam
+{
+
+class safeTimeWrite
+{
+    Time& runTime_;
+
+    //- The case name while not staging
+    const fileName caseName_;
+
+    //- Staging is on (a write time, or forced)
+    bool active_;
+
+public:
+
+    //- The staging folder's name inside the case
+    static const word stagingName;
+
+    //- Stage when the time is a write time (or always, with force)
+    explicit safeTimeWrite(Time& runTime, const bool force = false);
+
+    safeTimeWrite(const safeTimeWrite&) = delete;
+    void operator=(const safeTimeWrite&) = delete;
+
+    //- Restores the case name; without commit() the staged files are
+    //  removed (a failed write leaves nothing behind)
+    ~safeTimeWrite();
+
+    bool active() const { return active_; }
+
+    //- Move what was staged into the case and restore the case name
+    void commit();
+
+    //- Remove a staging folder left by a killed run, with a warning
+    static void discardUnfinished(const fileName& casePath);
+};
+
+} // End namespace Foam
+
+#endif

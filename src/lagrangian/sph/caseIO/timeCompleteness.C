@@ -1,0 +1,143 @@
+#include "timeCompleteness.H"
+#include "Time.H"
+#include "OSspecific.H"
+#include "cloud.H"
+#include <fstream>
+
+namespace
+{
+
+using namespace Foam;
+
+// The files a restart reads from lagrangian/<cloud>
+const wordList cloudFiles
+({
+    "coordinates", "positions", "origId", "origProcId", "U", "a", "rho", "p",
+    "h", "mass"
+});
+
+// A file OpenFOAM finished writing ends with its end divider (ascii and
+// binary alike); compressed files are not looked into
+bool finished(const fileName& file)
+{
+    if (file.hasExt("gz")) return true;
+    std::ifstream is(file.c_str(), std::ios::binary | std::ios::ate);
+    const std::streamoff size = is.tellg();
+    if (!is.good() || size <= 0) return false;
+    const std::streamoff n = std::min<std::streamoff>(size, 200);
+    std::string tail(n, '\0');
+    is.seekg(size - n);
+    is.read(&tail[0], n);
+    tail.erase(tail.find_last_not_of(" \n\r\t") + 1);
+    const std::string last(tail.substr(tail.rfind('\n') + 1));
+    return last.size() > 6 && last.compare(0, 4, "// *") == 0
+        && last.compare(last.size() - 2, 2, "//") == 0;
+}
+
+void checkFiles(const fileName& dir, const fileName& rel, DynamicList<word>& bad)
+{
+    for (const fileName& f : readDir(dir/rel, fileName::FILE, false, false))
+    {
+        if (!finished(dir/rel/f)) bad.append("truncated " + (rel.empty() ? f : rel/f));
+    }
+    for (const fileName& d : readDir(dir/rel, fileName::DIRECTORY, false, false))
+    {
+        checkFiles(dir, rel.empty() ? d : rel/d, bad);
+    }
+}
+
+} // End anonymous namespace
+
+
+Foam::wordList Foam::timeCompleteness::problems
+(
+    const fileName& casePath,
+    const word& timeName,
+    const word& cloudName,
+    const bool firstTime
+)
+{
+    const fileName dir(casePath/timeName);
+    DynamicList<word> bad;
+    const fileName cloudDir(fileName(cloud::prefix)/cloudName);
+    for (const word& f : cloudFiles)
+    {
+        if (!isFile(dir/cloudDir/f)) bad.append("missing " + cloudDir/f);
+    }
+    if (!firstTime && !isFile(dir/"uniform"/"time"))
+    {
+        bad.append("missing uniform/time");
+    }
+    // What OpenFOAM writes and a restart reads: not a user's own files
+    checkFiles(dir, cloud::prefix, bad);
+    checkFiles(dir, "uniform", bad);
+    return wordList(std::move(bad));
+}
+
+
+void Foam::timeCompleteness::skipIncompleteLatest
+(
+    const fileName& casePath,
+    const word& cloudName
+)
+{
+    DynamicList<instant> times;
+    for (const instant& t : TimePaths::findTimes(casePath))
+    {
+        if (t.name() != "constant") times.append(t);
+    }
+    // Keep the first time: with nothing complete to fall back on, the
+    // start-time check says what is wrong
+    for (label i = times.size() - 1; i > 0; --i)
+    {
+        const word& name = times[i].name();
+        const wordList bad(problems(casePath, name, cloudName, false));
+        if (bad.empty()) return;
+
+        fileName aside(casePath/name + ".incomplete");
+        for (label k = 1; exists(aside, false, false); ++k)
+        {
+            aside = casePath/name + ".incomplete" + Foam::name(k);
+        }
+        Foam::mv(casePath/name, aside);
+        WarningInFunction
+            << "time " << name << " is incomplete (" << bad << "): moved to "
+            << aside.name() << "; a restart from the latest time continues"
+            << " from " << times[i - 1].name() << " if that is complete"
+            << endl;
+    }
+}
+
+
+void Foam::timeCompleteness::checkStart
+(
+    const Time& runTime,
+    const word& cloudName
+)
+{
+    // The case's first time (sphInit's) has no time dictionary
+    bool first = true;
+    for (const instant& t : runTime.times())
+    {
+        if (t.name() == "constant") continue;
+        first = t.name() == runTime.timeName();
+        break;
+    }
+    const wordList bad
+    (
+        problems(runTime.path(), runTime.timeName(), cloudName, first)
+    );
+    if (bad.size())
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "the start time " << runTime.timeName() << " of cloud "
+            << cloudName << " is incomplete: " << bad << nl
+            << (
+                   first
+                 ? "    Seed it with sphInit"
+                 : "    Restart from a complete time (startFrom latestTime"
+                   " skips incomplete latest times); do not re-seed"
+               )
+            << exit(FatalIOError);
+    }
+}

@@ -1,0 +1,59 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::timeCompleteness
+
+Description
+    Is a time directory a complete restart point? A cloud's particle files
+    (positions and every field sphParticle writes) must be there, the time
+    dictionary (uniform/time) too unless it is the case's first time, and
+    every file under lagrangian/ and uniform/ must end with OpenFOAM's end
+    divider (a file cut short by a kill or a full disk does not). safeTimeWrite keeps new runs complete;
+    this guards restarts from older or damaged cases.
+
+SourceFiles
+    timeCompleteness.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef timeCompleteness_H
+#define timeCompleteness_H
+
+#include "fileName.H"
+#include "wordList.H"
+#include "instantList.H"
+
+namespace Foam
+{
+
+class Time;
+
+class timeCompleteness
+{
+public:
+
+    //- What the time directory lacks (missing or truncated files, relative
+    //  to it); empty when it is complete
+    static wordList problems
+    (
+        const fileName& casePath,
+        const word& timeName,
+        const word& cloudName,
+        const bool firstTime
+    );
+
+    //- Before the Time is built: move incomplete latest times aside
+    //  (<time>.incomplete), with a warning naming what each lacks, so that
+    //  startFrom latestTime continues from the latest complete time
+    static void skipIncompleteLatest
+    (
+        const fileName& casePath,
+        const word& cloudName
+    );
+
+    //- The start time must be complete: a FatalError naming what it lacks
+    static void checkStart(const Time& runTime, const word& cloudName);
+};
+
+} // End namespace Foam
+
+#endif

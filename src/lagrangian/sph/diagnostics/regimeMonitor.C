@@ -1,0 +1,44 @@
+#include "regimeMonitor.H"
+#include "sphCloud.H"
+
+Foam::regimeMonitor::regimeMonitor()
+:
+    maxMach_(0),
+    maxCompression_(0)
+{}
+
+
+void Foam::regimeMonitor::check(const sphCloud& cloud, const word& t)
+{
+    const scalar mach = cloud.maxSpeed()/cloud.eos().c0();
+    const scalar compression = cloud.maxDensityError();
+    if (mach > machLimit && machTime_.empty())
+    {
+        machTime_ = t;
+        WarningInFunction
+            << "Mach number max|U|/c0 = " << mach << " at t = " << t
+            << " is above " << machLimit << ": the weakly compressible model"
+            << " no longer holds the density near rho0. Raise c0 in"
+            << " equationOfState to about 10 x the fastest flow" << endl;
+    }
+    if (compression > compressionLimit && compressionTime_.empty())
+    {
+        compressionTime_ = t;
+        WarningInFunction
+            << "compression max(rho/rho0 - 1) = " << compression << " at t = "
+            << t << " is above " << compressionLimit << ": raise c0 in"
+            << " equationOfState (the compression goes as (U/c0)^2)" << endl;
+    }
+    maxMach_ = max(maxMach_, mach);
+    maxCompression_ = max(maxCompression_, compression);
+}
+
+
+void Foam::regimeMonitor::summary() const
+{
+    Info<< "Regime: max Mach " << maxMach_ << ", max compression "
+        << 100*maxCompression_ << " %";
+    if (machTime_.size()) Info<< "  (Mach above " << machLimit << " from t = " << machTime_ << ")";
+    if (compressionTime_.size()) Info<< "  (compression above " << 100*compressionLimit << " % from t = " << compressionTime_ << ")";
+    Info<< nl;
+}

@@ -1,0 +1,55 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::regimeMonitor
+
+Description
+    Watches a weakly compressible run for leaving the regime its model is
+    valid in: a Mach number max|U|/c0 above 0.3 (density errors grow as
+    Ma^2, about 9 % there: Monaghan 1994) or a compression max(rho/rho0-1)
+    above 10 %. Warns once for each, at the time it first happens, and
+    prints the run's maxima at the end; the run goes on.
+
+SourceFiles
+    regimeMonitor.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef regimeMonitor_H
+#define regimeMonitor_H
+
+#include "scalar.H"
+#include "word.H"
+
+namespace Foam
+{
+
+class sphCloud;
+
+class regimeMonitor
+{
+    scalar maxMach_;
+    scalar maxCompression_;
+    word machTime_;
+    word compressionTime_;
+
+public:
+
+    static constexpr scalar machLimit = 0.3;
+    static constexpr scalar compressionLimit = 0.1;
+
+    regimeMonitor();
+
+    //- Update the maxima with the cloud's state at time t; warn on the
+    //  first crossing of each limit
+    void check(const sphCloud& cloud, const word& t);
+
+    scalar maxMach() const { return maxMach_; }
+    scalar maxCompression() const { return maxCompression_; }
+
+    //- One line: the maxima and when a limit was first crossed
+    void summary() const;
+};
+
+} // End namespace Foam
+
+#endif
