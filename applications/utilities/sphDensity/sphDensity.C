@@ -18,6 +18,8 @@ Usage
 #include "fvCFD.H"
 #include "sphCloud.H"
 #include "clockValue.H"
+#include "safeTimeWrite.H"
+#include "timeCompleteness.H"
 
 int main(int argc, char *argv[])
 {
@@ -40,6 +42,7 @@ int main(int argc, char *argv[])
             << "-repeats must be >= 1, not " << repeats << exit(FatalError);
     }
 
+    timeCompleteness::checkStart(runTime, cloudName);
     sphCloud cloud(cloudName, mesh, Zero);
 
     // The cheapest of the repeats: this machine's timings vary run to run
@@ -57,7 +60,11 @@ int main(int argc, char *argv[])
         << min(h) << ", " << max(h) << "]" << nl;
 
     cloud.storeParticles();
-    cloud.write();
+    {
+        safeTimeWrite staged(runTime, true);
+        cloud.write();
+        staged.commit();
+    }
 
     Info<< "End\n" << endl;
     return 0;

@@ -26,6 +26,8 @@ Usage
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "targetSurface.H"
+#include "machineMemory.H"
+#include "safeTimeWrite.H"
 
 using namespace Foam;
 
@@ -132,6 +134,20 @@ int main(int argc, char *argv[])
         return p;
     };
 
+    // Seeds, the lattice-point set and the cloud's particle: about 400
+    // bytes a particle; estimated per region before it is filled
+    double estimate = 0;
+    auto checkMemory = [&](const dictionary& rd, const word& region, const double n)
+    {
+        estimate += n;
+        machineMemory::check
+        (
+            rd, estimate, 400, "particles",
+            "region " + region + " at dx " + std::to_string(dx)
+          + " (with the regions before it): check dx in sphInitDict"
+        );
+    };
+
     const dictionary& regions = initDict.subDict("regions");
     for (const entry& e : regions)
     {
@@ -159,6 +175,7 @@ int main(int argc, char *argv[])
                 FatalIOErrorInFunction(rd)
                     << "sigma must be positive and n >= 1" << exit(FatalIOError);
             }
+            checkMemory(rd, e.keyword(), n);
             const scalar m =
                 rd.found("mass") ? rd.get<scalar>("mass")
               : rd.get<scalar>("totalMass")/n;
@@ -232,10 +249,18 @@ int main(int argc, char *argv[])
             {
                 // Not clipped to the mesh: a region reaching outside it is
                 // an error below, not silently cut
-                lo[d] = label(ceil((rb.min()[d] - origin[d])/dx));
-                hi[d] = label(floor((rb.max()[d] - origin[d])/dx));
+                // Clamped so that a huge lattice is counted, not overflowed
+                lo[d] = label(max(ceil((rb.min()[d] - origin[d])/dx), -1e9));
+                hi[d] = label(min(floor((rb.max()[d] - origin[d])/dx), 1e9));
                 if (d == emptyDir) lo[d] = hi[d] = 0;
             }
+            double nBox = 1;
+            for (direction d = 0; d < 3; ++d)
+            {
+                nBox *= max(double(hi[d]) - lo[d] + 1, 0.0)/(d == emptyDir ? 1 : stride);
+            }
+            checkMemory(rd, e.keyword(), nBox);
+
             const scalar zMid =
                 emptyDir >= 0 ? 0.5*(bb.min()[emptyDir] + bb.max()[emptyDir]) : 0;
             FixedList<label, 3> ijk;
@@ -296,7 +321,9 @@ int main(int argc, char *argv[])
     if (s.x.empty())
     {
         FatalIOErrorInFunction(regions)
-            << "no particles seeded" << exit(FatalIOError);
+            << "no particles seeded: regions " << regions.toc() << " hold no"
+            << " lattice point at dx " << dx << " (a region smaller than dx,"
+            << " or outside the lattice?)" << exit(FatalIOError);
     }
 
     Cloud<sphParticle> cloud(mesh, cloudName, IDLList<sphParticle>());
@@ -311,7 +338,12 @@ int main(int argc, char *argv[])
         p->origId() = i;
         cloud.addParticle(p);
     }
-    cloud.write();
+    {
+        // Staged: a killed sphInit leaves the cloud as it was, or the new one
+        safeTimeWrite staged(runTime, true);
+        cloud.write();
+        staged.commit();
+    }
 
     Info<< nl << "Wrote " << cloud.size() << " particles of cloud "
         << cloudName << " to " << runTime.timeName() << "/lagrangian/"
