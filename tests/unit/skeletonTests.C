@@ -236,7 +236,8 @@ TEST_F(skeletonShapes, sphereNodesConvergeToSlabCentroids)
         EXPECT_LT(err, previous) << "no convergence at edge length " << size;
         previous = err;
     }
-    EXPECT_LT(previous, 0.01);
+    // Measured 2.1e-4 at edge 0.05 (1.9e-3, 9.0e-4 coarser): 5e-4 leaves 2.3x
+    EXPECT_LT(previous, 5e-4);
 }
 
 

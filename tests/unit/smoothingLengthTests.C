@@ -234,7 +234,18 @@ TEST(gradH, newtonSolvesTheLatticeRelation)
     // table's dW/dh differs from its W's slope by ~1e-3, so Newton is
     // quadratic only to there)
     EXPECT_LT(model.meanPasses(), 10);
-    EXPECT_NEAR(s.omega[0], 1 + s.h[0]/(2*rho)*dRhodh, 1e-6);
+    // Omega against a central difference of the kernel sum in h (W only,
+    // not the model's dW/dh): the table's dW/dh is within ~1e-3 of W's slope
+    {
+        const scalar h = s.h[0], e = 1e-7*h;
+        scalar unused;
+        const scalar dRhodhFD =
+            (latticeSums(h + e, unused) - latticeSums(h - e, unused))/(2*e);
+        const scalar omegaFD = 1 + h/(2*rho)*dRhodhFD;
+        Info<< "    gradH: Omega " << s.omega[0] << ", by finite difference "
+            << omegaFD << endl;
+        EXPECT_NEAR(s.omega[0], omegaFD, 2e-3);
+    }
     // On a lattice with h = 1.3 dx the density is close to rho0
     EXPECT_NEAR(rho/rho0, 1, 0.02);
 }

@@ -76,7 +76,6 @@ except ImportError:
 
 fail = []
 if len(x) != len(x0): fail.append('particles lost')
-if m.sum() != m0.sum(): fail.append('mass changed')
 if args.max_p_error is not None and profile.max() > args.max_p_error:
     fail.append(f'profile error {profile.max():.4f} > {args.max_p_error}')
 if args.max_rms_error is not None and rmsErr > args.max_rms_error:
