@@ -221,11 +221,11 @@ void Foam::sphCloud::checkLengths(const scalar dx) const
             << " is wider than the tank (" << extent << " across): check h"
             << " in smoothingLength or sphInitDict's hByDx" << exit(FatalIOError);
     }
-    if (hMean/dx < 0.5 || hMean/dx > 4)
+    if (hMean/dx < 0.25 || hMean/dx > 8)
     {
         FatalIOErrorInFunction(dict_)
             << "mean h/dx = " << hMean/dx << " (h " << hMean << ", particle"
-            << " spacing " << dx << " from the mass) is out of range [0.5, 4]:"
+            << " spacing " << dx << " from the mass) is out of range [0.25, 8]:"
             << " below it particles have too few neighbours, above it the"
             << " cost grows as (h/dx)^d for no gain. Check h in"
             << " smoothingLength" << exit(FatalIOError);

@@ -140,7 +140,7 @@ private:
         void setGeometry();
 
         //- Kernel lengths in range: support inside the tank, mean h/dx in
-        //  [0.5, 4] for fluid spacing dx; FatalIOError naming h otherwise
+        //  [0.25, 8] for fluid spacing dx; FatalIOError naming h otherwise
         void checkLengths(const scalar dx) const;
 
         //- Cell sort, fluid and wall neighbour lists, when forced or when a
