@@ -1,6 +1,7 @@
 #include "safeTimeWrite.H"
 #include "OSspecific.H"
 #include <cstdio>
+#include <deque>
 
 const Foam::word Foam::safeTimeWrite::stagingName(".sphWrite");
 
@@ -51,6 +52,11 @@ void moveInto(const fileName& src, const fileName& dst)
     }
 }
 
+// The times this run committed, oldest first, for purgeWrite: Time purges
+// inside the staging folder (its case name is redirected), so the purge of
+// the case's own times is done here, after each commit
+std::deque<word> committed;
+
 } // End anonymous namespace
 
 
@@ -65,6 +71,12 @@ Foam::safeTimeWrite::safeTimeWrite(Time& runTime, const bool force)
         const fileName staged(runTime_.path()/stagingName/runTime_.timeName());
         rmDir(staged, true);
         mkDir(staged);
+        // Time's own purge removes a staged copy of the oldest time: give
+        // it one, empty, so that it finds what it looks for
+        for (const word& t : committed)
+        {
+            mkDir(runTime_.path()/stagingName/t);
+        }
         runTime_.caseName() = caseName_/stagingName;
     }
 }
@@ -88,6 +100,21 @@ void Foam::safeTimeWrite::commit()
     moveInto(stage/runTime_.timeName(), runTime_.timePath());
     rmDir(stage, true);
     active_ = false;
+
+    const label purge =
+        runTime_.controlDict().getOrDefault<label>("purgeWrite", 0);
+    if (purge > 0)
+    {
+        if (committed.empty() || committed.back() != runTime_.timeName())
+        {
+            committed.push_back(runTime_.timeName());
+        }
+        while (label(committed.size()) > purge)
+        {
+            rmDir(runTime_.path()/committed.front(), true);
+            committed.pop_front();
+        }
+    }
 }
 
 

@@ -13,7 +13,8 @@ Description
     fields always belong together.
 
     Works by redirecting Time's case name (as processor cases do), so any
-    object written through the Time goes to the staging folder.
+    object written through the Time goes to the staging folder; purgeWrite
+    is done here, after each commit, on the case's own times.
 
 SourceFiles
     safeTimeWrite.C
