@@ -136,6 +136,48 @@ TEST_F(skeletonShapes, torusOnItsRimHasOneLoop)
     EXPECT_EQ(s.count(skeleton::nodeType::end), 2);
 }
 
+// nodePlacement inside: on shapes with holes and branches, slab pieces
+// that wrap round a hole or span two legs have centroids in empty space;
+// moved, every node is strictly inside the solid, the graph unchanged, and
+// nodes already inside are not moved
+TEST_F(skeletonShapes, insidePlacementPutsEveryNodeInTheSolid)
+{
+    for
+    (
+        const std::string shape :
+        {"torusRim", "torusRim (1 0 0)", "torusFlat", "genus2", "genus2 (1 0 0)", "genus2 (1 0 1)", "yShape"}
+    )
+    {
+        const std::string::size_type sp = shape.find(' ');
+        const std::string base =
+            "type reebGraph; surface " + shape.substr(0, sp) + ".stl; levels 16;"
+          + (sp == std::string::npos ? "" : " direction " + shape.substr(sp + 1) + ";");
+        const skeleton c = extract(base);
+        const skeleton s = extract(base + " nodePlacement inside;");
+        ASSERT_EQ(s.size(), c.size()) << shape;
+        EXPECT_EQ(s.edges().size(), c.edges().size()) << shape;
+        label outside = 0, moved = 0;
+        forAll(s.nodes(), i)
+        {
+            const point& p = s.nodes()[i].position;
+            const point& pc = c.nodes()[i].position;
+            outside += !c.surface()->inside(pc);
+            EXPECT_TRUE(s.surface()->inside(p)) << shape << " node " << i << " at " << p.x() << " " << p.y() << " " << p.z();
+            if (c.surface()->inside(pc) && c.surface()->signedDistance(pc) < -0.05)
+            {
+                EXPECT_TRUE(p == pc) << shape << " node " << i << " was inside but moved";
+            }
+            moved += p != pc;
+            // Still on its own slab
+            EXPECT_NEAR(s.nodes()[i].height, c.nodes()[i].height, 1.0/16*4) << shape;
+        }
+        Info<< "    " << shape.c_str() << ": " << outside << " of " << c.size()
+            << " centroids outside the solid, " << moved << " nodes moved" << endl;
+        if (shape == "torusFlat") EXPECT_EQ(outside, c.size());
+    }
+}
+
+
 TEST_F(skeletonShapes, flatTorusHasNoLoopAtTheLevels)
 {
     // Every slab is one annulus: its outer and inner walls are one solid

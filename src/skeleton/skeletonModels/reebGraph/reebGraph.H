@@ -23,6 +23,12 @@ Description
     Each node keeps the contours of its component on its slab's mid-plane
     and its size sqrt(V/(pi dz)), the radius of its mean cross-section.
 
+    `nodePlacement centroid|inside` (default centroid, the seed's): with
+    inside, a node whose centroid lies outside its own piece (a slab piece
+    wrapping round a hole, or spanning two legs) moves to the deepest point of its
+    mid-plane cross-section near the centroid (maximising depth minus half
+    the distance), so control particles aim at the solid.
+
 SourceFiles
     reebGraph.C
 
@@ -32,6 +38,7 @@ SourceFiles
 #define skeletonModels_reebGraph_H
 
 #include "skeletonModel.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -42,6 +49,16 @@ class reebGraph
 :
     public skeletonModel
 {
+public:
+
+    //- Where a node sits: its piece's centroid, or inside the piece
+    enum class placement { centroid, inside };
+    static const Enum<placement> placementNames;
+
+private:
+
+    placement placement_;
+
 public:
 
     TypeName("reebGraph");
