@@ -10,6 +10,9 @@
 #include "controlModel.H"
 #include "keyFrameControl.H"
 #include "IStringStream.H"
+#include "targetShape.H"
+#include "OSspecific.H"
+#include <unistd.h>
 
 #include <algorithm>
 #include <numeric>
@@ -180,4 +183,60 @@ TEST(pathLineControl, badInput)
                   " { time 1; surface missing.stl; }); }").find("missing.stl"), std::string::npos);
     EXPECT_NE(err("type keyFrame; target { type reebGraph; levels 4; frames ({ time 1; surface a.stl; }"
                   " { time 0; surface a.stl; }); }").find("increase"), std::string::npos);
+}
+
+
+// The shape term on a unit sphere (both frames the same target): a particle
+// 0.2 outside (beyond falloff 0.05) is pulled straight at the centre with
+// the full attraction, one 0.025 outside with half (the falloff's ramp),
+// one inside not at all; a path has no target for it, a negative falloff
+// is refused
+TEST(keyFrameControl, shapeTermPullsStrayFluidIn)
+{
+    char tmpl[] = "/tmp/controlTests.XXXXXX";
+    const fileName dir(mkdtemp(tmpl));
+    targetShape::New(dict("type sphere; centre (0 0 0); radius 1;"))->writeSTL(0.05, dir/"ball.stl");
+    const std::string target =
+        "target { type reebGraph; levels 4; frames ({ time 0; surface ball.stl; }"
+        " { time 1; surface ball.stl; }); } ";
+    const autoPtr<controlModel> c = controlModel::New
+    (
+        dict("control { type keyFrame; " + target + "shape { attraction 10; falloff 0.05; } }"), dir
+    );
+    sphFluidState s;
+    s.nDim = 3;
+    s.setSize(3);
+    s.a = Zero;
+    forAll(s.id, i) s.id[i] = i;
+    const vector dir1 = vector(1, 2, 2)/3;
+    s.x[0] = 1.2*dir1;
+    s.x[1] = 1.025*dir1;
+    s.x[2] = 0.5*dir1;
+    c->addShapeAccelerations(s, 0.5);
+    // The mesh's facets sit up to ~1e-3 inside the sphere: tolerances 2 %
+    EXPECT_NEAR(mag(s.a[0]), 10, 0.2);
+    EXPECT_GT(-(s.a[0] & dir1), 0.999*mag(s.a[0]));
+    EXPECT_NEAR(mag(s.a[1]), 5, 0.2);
+    EXPECT_GT(-(s.a[1] & dir1), 0.99*mag(s.a[1]));
+    EXPECT_EQ(mag(s.a[2]), 0);
+
+    // Later steps: a small move is extrapolated along the stored gradient
+    // (1.025 -> 1.03: 6), a large one recomputed (inside -> 1.1 out: 10)
+    s.a = Zero;
+    s.x[1] = 1.03*dir1;
+    s.x[2] = 1.1*dir1;
+    c->addShapeAccelerations(s, 0.5);
+    EXPECT_NEAR(mag(s.a[1]), 6, 0.2);
+    EXPECT_NEAR(mag(s.a[2]), 10, 0.2);
+    EXPECT_GT(-(s.a[2] & dir1), 0.999*mag(s.a[2]));
+
+    auto err = [&](const std::string& d)
+    {
+        return ioErrorOf([&]{ controlModel::New(dict("control {" + d + "}"), dir); });
+    };
+    EXPECT_NE(err("type keyFrame; " + target + "shape { attraction 10; falloff -1; }").find("falloff -1"),
+              std::string::npos);
+    EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); speed 1; shape { attraction 10; falloff 0.05; }")
+              .find("a pathLine has none"), std::string::npos);
+    rmDir(dir);
 }

@@ -596,6 +596,11 @@ void Foam::sphCloud::computeAccelerations()
     {
         timedControl([&]{ control_->addAccelerations(state_, *W_, grid_, eos_->rho0()); });
     }
+    if (control_->active())
+    {
+        // The shape term acts as a force in either interpretation
+        timedControl([&]{ control_->addShapeAccelerations(state_, mesh_.time().value()); });
+    }
     if (state_.emptyDir >= 0)
     {
         state_.a.replace(state_.emptyDir, 0);

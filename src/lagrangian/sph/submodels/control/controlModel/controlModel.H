@@ -213,6 +213,11 @@ public:
             const scalar rho0
         ) const;
 
+        //- A model with a target surface pulls stray fluid back to it
+        //  (keyFrame's `shape`); none by default
+        virtual void addShapeAccelerations(sphFluidState&, const scalar) const
+        {}
+
         //- Velocity interpretation: blend s.U towards the control
         void constrainVelocities
         (

@@ -21,7 +21,8 @@ Foam::controlModels::keyFrame::keyFrame
 )
 :
     controlModel(dict, surfaceDir),
-    frames_(dict.subDict("target"), surfaceDir)
+    frames_(dict.subDict("target"), surfaceDir),
+    pull_(dict.found("shape") ? new targetPull(dict.subDict("shape")) : nullptr)
 {
     if (frames_.size() < 2)
     {

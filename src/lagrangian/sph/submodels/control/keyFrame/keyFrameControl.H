@@ -44,6 +44,7 @@ Description
                 );
             }
             nodes           all;
+            shape           { attraction 20; falloff 0.01; } // targetPull.H
             interpretation  force;
             attraction      20;
             velocityGain    10;
@@ -60,6 +61,7 @@ SourceFiles
 #include "controlModel.H"
 #include "skeletonSequence.H"
 #include "labelPair.H"
+#include "targetPull.H"
 
 namespace Foam
 {
@@ -87,6 +89,9 @@ class keyFrame
     //- tracks_[n]: between frames n and n+1
     List<List<track>> tracks_;
 
+    //- The shape term (`shape { attraction; falloff; }`), if given
+    autoPtr<targetPull> pull_;
+
     //- Tracks from points a (lengths ha) to frame n+1's nodes
     List<track> match(const pointField& a, const scalarField& ha, const label n) const;
 
@@ -111,6 +116,12 @@ public:
     );
 
     virtual void move(const scalar t);
+
+    //- The shape term, if there is one
+    virtual void addShapeAccelerations(sphFluidState& s, const scalar t) const
+    {
+        if (pull_.valid()) pull_->apply(s, frames_, t);
+    }
 };
 
 } // End namespace controlModels

@@ -26,6 +26,12 @@ Foam::controlModels::pathLine::pathLine
     nParticles_(dict.getOrDefault<label>("particles", 1)),
     hc_(0)
 {
+    if (dict.found("shape"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "shape: the shape term pulls fluid into a target surface;"
+            << " a pathLine has none (use type keyFrame)" << exit(FatalIOError);
+    }
     // The skeleton library's path: its checks, its spline
     const skeletonModels::pathLine path(dict, surfaceDir);
     curve_ = path.curve();

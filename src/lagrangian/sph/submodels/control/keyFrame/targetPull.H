@@ -1,0 +1,68 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::targetPull
+
+Description
+    The key-frame control's shape term (`shape { attraction 20; falloff
+    0.01; }` in `control`): fluid outside the current target is pulled back
+    along the target's signed-distance gradient,
+
+        a_i -= attraction min(phi_i/falloff, 1) grad(phi)_i / |grad(phi)_i|,
+
+    phi the signed distance (positive outside) blended between the two key
+    frames about t, (1 - w) phi_n + w phi_n+1 as the skeletons are. Inside
+    the target (phi <= 0) nothing acts, and the pull is capped at
+    `attraction` from `falloff` out, so it gathers stray fluid without
+    squeezing what is already in place (Thuerey et al. 2006's bounded
+    attraction; Shi & Yu 2005's shape potential).
+
+    Cost: the exact phi (a distance and an inside query on the surface
+    trees) is refreshed for a particle only when it has moved more than
+    max(|phi|/2, falloff/4) since, or the frame blend moved by 0.01; in
+    between phi is extrapolated along the stored gradient (a signed
+    distance changes at most as fast as the particle moves). Refreshes
+    run in parallel.
+
+SourceFiles
+    targetPull.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef targetPull_H
+#define targetPull_H
+
+#include "dictionary.H"
+#include "sphFluidState.H"
+#include "skeletonSequence.H"
+
+namespace Foam
+{
+
+class targetPull
+{
+    const scalar attraction_;
+    const scalar falloff_;
+
+    //- Per particle id: where phi was last computed, phi, its gradient,
+    //  and the frame and blend weight it was computed for
+    mutable pointField x0_;
+    mutable scalarField phi0_;
+    mutable vectorField grad0_;
+    mutable labelList frame0_;
+    mutable scalarField w0_;
+
+public:
+
+    //- From the `shape` sub-dictionary
+    explicit targetPull(const dictionary& dict);
+
+    //- Add the pull towards the target at time t to s.a
+    void apply(sphFluidState& s, const skeletonSequence& frames, const scalar t) const;
+
+    //- Exact phi refreshes in the last apply (for tests and cost)
+    mutable label nRefreshed_ = 0;
+};
+
+} // End namespace Foam
+
+#endif
