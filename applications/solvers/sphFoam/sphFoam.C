@@ -147,9 +147,7 @@ int main(int argc, char *argv[])
         regime.check(cloud, runTime.timeName());
 
         // Staged: the time directory appears complete or not at all
-        safeTimeWrite staged(runTime);
-        runTime.write();
-        staged.commit();
+        safeTimeWrite::write(runTime, [&]{ runTime.write(); });
     }
 
     Info<< nl << "Steps = " << step

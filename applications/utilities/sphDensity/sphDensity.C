@@ -60,11 +60,7 @@ int main(int argc, char *argv[])
         << min(h) << ", " << max(h) << "]" << nl;
 
     cloud.storeParticles();
-    {
-        safeTimeWrite staged(runTime, true);
-        cloud.write();
-        staged.commit();
-    }
+    safeTimeWrite::write(runTime, [&]{ cloud.write(); }, true);
 
     Info<< "End\n" << endl;
     return 0;

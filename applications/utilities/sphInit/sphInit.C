@@ -338,12 +338,8 @@ int main(int argc, char *argv[])
         p->origId() = i;
         cloud.addParticle(p);
     }
-    {
-        // Staged: a killed sphInit leaves the cloud as it was, or the new one
-        safeTimeWrite staged(runTime, true);
-        cloud.write();
-        staged.commit();
-    }
+    // Staged: a killed sphInit leaves the cloud as it was, or the new one
+    safeTimeWrite::write(runTime, [&]{ cloud.write(); }, true);
 
     Info<< nl << "Wrote " << cloud.size() << " particles of cloud "
         << cloudName << " to " << runTime.timeName() << "/lagrangian/"

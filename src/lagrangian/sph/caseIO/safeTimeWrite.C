@@ -118,6 +118,19 @@ void Foam::safeTimeWrite::commit()
 }
 
 
+void Foam::safeTimeWrite::write
+(
+    Time& runTime,
+    const std::function<void()>& write,
+    const bool force
+)
+{
+    safeTimeWrite staged(runTime, force);
+    write();
+    staged.commit();
+}
+
+
 void Foam::safeTimeWrite::discardUnfinished(const fileName& casePath)
 {
     const fileName stage(casePath/stagingName);

@@ -25,6 +25,7 @@ SourceFiles
 #define safeTimeWrite_H
 
 #include "Time.H"
+#include <functional>
 
 namespace Foam
 {
@@ -58,6 +59,15 @@ public:
 
     //- Move what was staged into the case and restore the case name
     void commit();
+
+    //- Run write() staged (at a write time, or always with force) and
+    //  commit what it wrote
+    static void write
+    (
+        Time& runTime,
+        const std::function<void()>& write,
+        const bool force = false
+    );
 
     //- Remove a staging folder left by a killed run, with a warning
     static void discardUnfinished(const fileName& casePath);

@@ -2,6 +2,7 @@
 #include "Time.H"
 #include "OSspecific.H"
 #include "cloud.H"
+#include "sphParticle.H"
 #include <fstream>
 
 namespace
@@ -9,12 +10,14 @@ namespace
 
 using namespace Foam;
 
-// The files a restart reads from lagrangian/<cloud>
-const wordList cloudFiles
-({
-    "coordinates", "positions", "origId", "origProcId", "U", "a", "rho", "p",
-    "h", "mass"
-});
+// The files a restart reads from lagrangian/<cloud>: the particle's own
+// and sphParticle's fields
+wordList cloudFiles()
+{
+    wordList files({"coordinates", "positions", "origId", "origProcId"});
+    files.append(sphParticle::fieldNames());
+    return files;
+}
 
 // A file OpenFOAM finished writing ends with its end divider (ascii and
 // binary alike); compressed files are not looked into
@@ -38,11 +41,11 @@ void checkFiles(const fileName& dir, const fileName& rel, DynamicList<word>& bad
 {
     for (const fileName& f : readDir(dir/rel, fileName::FILE, false, false))
     {
-        if (!finished(dir/rel/f)) bad.append("truncated " + (rel.empty() ? f : rel/f));
+        if (!finished(dir/rel/f)) bad.append("truncated " + rel/f);
     }
     for (const fileName& d : readDir(dir/rel, fileName::DIRECTORY, false, false))
     {
-        checkFiles(dir, rel.empty() ? d : rel/d, bad);
+        checkFiles(dir, rel/d, bad);
     }
 }
 
@@ -60,7 +63,7 @@ Foam::wordList Foam::timeCompleteness::problems
     const fileName dir(casePath/timeName);
     DynamicList<word> bad;
     const fileName cloudDir(fileName(cloud::prefix)/cloudName);
-    for (const word& f : cloudFiles)
+    for (const word& f : cloudFiles())
     {
         if (!isFile(dir/cloudDir/f)) bad.append("missing " + cloudDir/f);
     }

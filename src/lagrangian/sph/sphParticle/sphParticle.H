@@ -125,6 +125,10 @@ public:
         template<class CloudType>
         static void writeFields(const CloudType& c);
 
+        //- The files of this particle's own fields (beside particle's
+        //  coordinates, positions, origId and origProcId)
+        static inline wordList fieldNames();
+
         friend Ostream& operator<<(Ostream&, const sphParticle&);
 };
 

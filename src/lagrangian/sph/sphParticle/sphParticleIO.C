@@ -7,6 +7,14 @@
     F(vector, "U", U_) F(vector, "a", a_) F(scalar, "rho", rho_) \
     F(scalar, "p", p_) F(scalar, "h", h_) F(scalar, "mass", mass_)
 
+inline Foam::wordList Foam::sphParticle::fieldNames()
+{
+    #define FIELD_NAME(Type, name, member) name,
+    return wordList({SPH_PARTICLE_FIELDS(FIELD_NAME)});
+    #undef FIELD_NAME
+}
+
+
 template<class CloudType>
 void Foam::sphParticle::readFields(CloudType& c)
 {

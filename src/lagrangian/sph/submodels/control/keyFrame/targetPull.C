@@ -32,13 +32,14 @@ void Foam::targetPull::apply
     const targetSurface& B = *frames.frame(min(n + 1, frames.size() - 1)).surface();
 
     // Signed distance and its unit gradient: along x - nearest outside,
-    // against it inside
+    // against it inside (one nearest-point query and one inside test)
     auto distance = [](const targetSurface& S, const point& x, vector& grad)
     {
-        const scalar phi = S.signedDistance(x);
         const vector r = x - S.nearest(x);
-        grad = (phi < 0 ? -r : r)/max(mag(r), VSMALL);
-        return phi;
+        const scalar d = mag(r);
+        const bool in = S.inside(x);
+        grad = (in ? -r : r)/max(d, VSMALL);
+        return in ? -d : d;
     };
 
     const label n0 = s.size();
@@ -59,8 +60,7 @@ void Foam::targetPull::apply
         distance(A, s.x[0], g);
         distance(B, s.x[0], g);
     }
-    label refreshed = 0;
-    #pragma omp parallel for schedule(dynamic, 64) reduction(+:refreshed)
+    #pragma omp parallel for schedule(dynamic, 64)
     for (label i = 0; i < n0; ++i)
     {
         const label k = s.id[i];
@@ -79,7 +79,6 @@ void Foam::targetPull::apply
             grad0_[k] = (1 - w)*gA + w*gB;
             frame0_[k] = n;
             w0_[k] = w;
-            ++refreshed;
         }
         vector g = grad0_[k];
         const scalar phi = phi0_[k] + (g & (s.x[i] - x0_[k]));
@@ -89,5 +88,4 @@ void Foam::targetPull::apply
         if (mg < SMALL) continue;
         s.a[i] -= attraction_*min(phi/falloff_, scalar(1))*g/mg;
     }
-    nRefreshed_ = refreshed;
 }

@@ -58,9 +58,6 @@ public:
 
     //- Add the pull towards the target at time t to s.a
     void apply(sphFluidState& s, const skeletonSequence& frames, const scalar t) const;
-
-    //- Exact phi refreshes in the last apply (for tests and cost)
-    mutable label nRefreshed_ = 0;
 };
 
 } // End namespace Foam
