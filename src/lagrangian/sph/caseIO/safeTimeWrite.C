@@ -136,9 +136,16 @@ void Foam::safeTimeWrite::discardUnfinished(const fileName& casePath)
     const fileName stage(casePath/stagingName);
     if (isDir(stage))
     {
+        // The staged time: the folder with something in it (purgeWrite's
+        // stand-ins are empty)
+        fileName staged("?");
+        for (const fileName& t : readDir(stage, fileName::DIRECTORY))
+        {
+            if (readDir(stage/t, fileName::DIRECTORY).size() || readDir(stage/t).size()) staged = t;
+        }
         WarningInFunction
             << "an unfinished write was found (the run was killed while"
-            << " writing time " << readDir(stage, fileName::DIRECTORY)
+            << " writing time " << staged
             << "): discarded; the time directories in the case are complete"
             << endl;
         rmDir(stage, true);
