@@ -12,6 +12,8 @@
 #include "IStringStream.H"
 #include "targetShape.H"
 #include "OSspecific.H"
+#include "targetSurface.H"
+#include "sphKernel.H"
 #include <unistd.h>
 
 #include <algorithm>
@@ -238,5 +240,92 @@ TEST(keyFrameControl, shapeTermPullsStrayFluidIn)
               std::string::npos);
     EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); speed 1; shape { attraction 10; falloff 0.05; }")
               .find("a pathLine has none"), std::string::npos);
+    rmDir(dir);
+}
+
+
+// Covering control particles (`edgeSpacing`): on a rod (a capsule of
+// radius 0.2 and length 2 along z) and on a unit sphere, each cut into 4
+// slabs, the nodes' contour-fitted kernels leave the target between the
+// slabs and beyond the end nodes bare; particles along the edges every
+// half kernel radius, and towards the tips, cover it. Coverage is the
+// fraction of uniformly random points of the solid within some control
+// particle's support kappa h_c (a Monte Carlo count against the STL's
+// inside test). Measured: rod 0.46 -> 0.97, sphere 0.98 with the nodes alone
+// and with the edges. A
+// negative spacing is refused.
+TEST(keyFrameControl, edgeParticlesCoverTheVolume)
+{
+    char tmpl[] = "/tmp/controlTests.XXXXXX";
+    const fileName dir(mkdtemp(tmpl));
+    targetShape::New(dict("type capsule; p1 (0 0 -1); p2 (0 0 1); radius 0.2;"))
+        ->writeSTL(0.04, dir/"rod.stl");
+    targetShape::New(dict("type sphere; centre (0 0 0); radius 1;"))->writeSTL(0.05, dir/"ball.stl");
+
+    // A fluid to start from (only its positions and lengths are read)
+    sphFluidState s;
+    s.nDim = 3;
+    s.setSize(27);
+    forAll(s.x, i)
+    {
+        s.x[i] = point(0.1*(i % 3) - 0.1, 0.1*((i/3) % 3) - 0.1, 0.5*(i/9) - 0.5);
+        s.h[i] = 0.05;
+        s.id[i] = i;
+    }
+    auto coverage = [&](const word& target, const std::string& extra, label& nControl)
+    {
+        const targetSurface surface(dir/target + ".stl", dictionary(), "surface");
+        const boundBox bb(surface.bounds());
+        std::mt19937 gen(11);
+        std::uniform_real_distribution<double> u(0, 1);
+        pointField samples;
+        while (samples.size() < 4000)
+        {
+            const point p = bb.min() + cmptMultiply(vector(u(gen), u(gen), u(gen)), bb.span());
+            if (surface.inside(p)) samples.append(p);
+        }
+        autoPtr<controlModel> c = controlModel::New
+        (
+            dict
+            (
+                "control { type keyFrame; length contour; " + extra + " target { type reebGraph;"
+                " levels 4; direction (0 0 1); frames ({ time 0; surface ball.stl; }"
+                " { time 1; surface " + target + ".stl; }); } }"
+            ),
+            dir
+        );
+        c->initialise(s, 0, pointField());
+        c->move(1);
+        nControl = c->positions().size();
+        label covered = 0;
+        for (const point& p : samples)
+        {
+            forAll(c->positions(), k)
+            {
+                if (mag(p - c->positions()[k]) < sphKernel::kappa*c->lengths()[k])
+                {
+                    ++covered;
+                    break;
+                }
+            }
+        }
+        return scalar(covered)/samples.size();
+    };
+    for (const word target : {"rod", "ball"})
+    {
+        label nNodes = 0, nCover = 0;
+        const scalar nodesOnly = coverage(target, "", nNodes);
+        const scalar withEdges = coverage(target, "edgeSpacing 0.5;", nCover);
+        Info<< target << " coverage: nodes " << nodesOnly << " (" << nNodes
+            << " particles), with edges " << withEdges << " (" << nCover << ")" << endl;
+        EXPECT_GT(nCover, nNodes);
+        // The sphere's wide slabs are covered by their nodes already
+        if (target == "rod") EXPECT_LT(nodesOnly, 0.6);
+        EXPECT_GE(withEdges, nodesOnly) << target;
+        EXPECT_GT(withEdges, 0.95) << target;
+    }
+    label n;
+    EXPECT_NE(ioErrorOf([&]{ coverage("rod", "edgeSpacing -1;", n); }).find("edgeSpacing -1"),
+              std::string::npos);
     rmDir(dir);
 }

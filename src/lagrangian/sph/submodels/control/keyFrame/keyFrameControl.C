@@ -22,6 +22,7 @@ Foam::controlModels::keyFrame::keyFrame
 :
     controlModel(dict, surfaceDir),
     frames_(dict.subDict("target"), surfaceDir),
+    edgeSpacing_(dict.getOrDefault<scalar>("edgeSpacing", 0)),
     pull_(dict.found("shape") ? new targetPull(dict.subDict("shape")) : nullptr)
 {
     if (frames_.size() < 2)
@@ -30,10 +31,17 @@ Foam::controlModels::keyFrame::keyFrame
             << "frames: key-frame control needs at least 2 frames, got "
             << frames_.size() << exit(FatalIOError);
     }
+    if (!(edgeSpacing_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "edgeSpacing " << edgeSpacing_ << " must be >= 0 (kernel radii"
+            << " between control particles along the skeleton's edges;"
+            << " 0: nodes only)" << exit(FatalIOError);
+    }
     const bool critical = skeleton::criticalOnly(dict, "all");
     nodeIds_.setSize(frames_.size());
     nodes_.setSize(frames_.size());
-    forAll(nodes_, f)
+    forAll(nodeIds_, f)
     {
         const skeleton& sk = frames_.frame(f);
         nodeIds_[f] = sk.selected(critical);
@@ -43,8 +51,6 @@ Foam::controlModels::keyFrame::keyFrame
                 << "frame " << f << " (time " << frames_.time(f) << ") has no "
                 << (critical ? "critical " : "") << "node" << exit(FatalIOError);
         }
-        nodes_[f].setSize(nodeIds_[f].size());
-        forAll(nodeIds_[f], k) nodes_[f][k] = sk.nodes()[nodeIds_[f][k]].position;
     }
 }
 
@@ -87,6 +93,66 @@ Foam::List<Foam::labelPair> Foam::controlModels::keyFrame::matchNodes
 }
 
 
+void Foam::controlModels::keyFrame::addEdgeParticles
+(
+    const label f,
+    const scalarField& hAll
+)
+{
+    if (edgeSpacing_ <= 0) return;
+    const skeleton& sk = frames_.frame(f);
+    DynamicList<point> x(nodes_[f]);
+    DynamicList<scalar> h(nodeH_[f]);
+    for (const labelPair& e : sk.edges())
+    {
+        const point& a = sk.nodes()[e.first()].position;
+        const point& b = sk.nodes()[e.second()].position;
+        const scalar ha = hAll[e.first()], hb = hAll[e.second()];
+        const scalar step = edgeSpacing_*sphKernel::kappa*min(ha, hb);
+        const label nIn = ceil(mag(b - a)/step) - 1;
+        // A kernel that reaches the contour at its own height leaves the
+        // rim between two of them bare: widen each by half the spacing
+        const scalar halfGap = 0.5*mag(b - a)/(nIn + 1)/sphKernel::kappa;
+        for (label k = 1; k <= nIn; ++k)
+        {
+            const scalar w = scalar(k)/(nIn + 1);
+            x.append((1 - w)*a + w*b);
+            h.append(hypot((1 - w)*ha + w*hb, halfGap));
+        }
+    }
+    // Beyond each end node, towards the tip: the contours stop at the
+    // slab's mid-plane, so these take the depth inside the target (the
+    // inscribed sphere) as their kernel radius, until it is a quarter of
+    // the node's
+    labelList degree(sk.size(), 0);
+    labelList other(sk.size(), -1);
+    for (const labelPair& e : sk.edges())
+    {
+        ++degree[e.first()];
+        ++degree[e.second()];
+        other[e.first()] = e.second();
+        other[e.second()] = e.first();
+    }
+    forAll(degree, c)
+    {
+        if (degree[c] != 1) continue;
+        const point& a = sk.nodes()[c].position;
+        const vector d = normalised(a - sk.nodes()[other[c]].position);
+        const scalar step = edgeSpacing_*sphKernel::kappa*hAll[c];
+        for (label k = 1; ; ++k)
+        {
+            const point p = a + k*step*d;
+            const scalar hp = -sk.signedDistance(p)/sphKernel::kappa;
+            if (hp < 0.25*hAll[c]) break;
+            x.append(p);
+            h.append(hp);
+        }
+    }
+    nodes_[f].transfer(x);
+    nodeH_[f].transfer(h);
+}
+
+
 Foam::List<Foam::controlModels::keyFrame::track>
 Foam::controlModels::keyFrame::match
 (
@@ -126,15 +192,18 @@ void Foam::controlModels::keyFrame::initialise
     forAll(nodeH_, f)
     {
         const skeleton& sk = frames_.frame(f);
-        nodeH_[f].setSize(nodeIds_[f].size());
-        forAll(nodeIds_[f], k)
+        scalarField hAll(sk.size());
+        forAll(hAll, c)
         {
-            const label c = nodeIds_[f][k];
-            nodeH_[f][k] =
+            hAll[c] =
                 length_ == lengthType::fixed || sk.nodes()[c].contours.empty()
               ? hDefault
               : sk.contourWeight(c, 1, 16, normal)/sphKernel::kappa;
         }
+        nodes_[f].setSize(nodeIds_[f].size());
+        forAll(nodeIds_[f], k) nodes_[f][k] = sk.nodes()[nodeIds_[f][k]].position;
+        nodeH_[f] = scalarField(UIndirectList<scalar>(hAll, nodeIds_[f]));
+        addEdgeParticles(f, hAll);
     }
 
     // Frame 0's control particles: at the fluid particles nearest to its

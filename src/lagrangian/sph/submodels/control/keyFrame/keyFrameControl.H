@@ -24,6 +24,13 @@ Description
     (Nodes are repeated as columns, the repeats costing a constant extra,
     so the first copy of each is always taken first.)
 
+    `edgeSpacing s` (default 0: nodes only) adds control particles along
+    every skeleton edge, s kernel radii apart (the smaller end's kappa h),
+    their lengths interpolated between the edge's nodes, and beyond each
+    end node towards the tip, sized by their depth inside the target, so
+    that the kernels' union covers the target between and beyond the
+    nodes as well; they are matched with the nodes by the same rule.
+
     A control particle's kernel length fits its node's level contour: h_c
     = mean(rho_k)/kappa (skeleton::contourWeight, the contour model's
     w_c R), interpolated along the track, then (by default) scaled by
@@ -44,6 +51,7 @@ Description
                 );
             }
             nodes           all;
+            edgeSpacing     0.5;        // kernel radii; 0: nodes only
             shape           { attraction 20; falloff 0.01; } // targetPull.H
             interpretation  force;
             attraction      20;
@@ -81,6 +89,9 @@ class keyFrame
 
     const skeletonSequence frames_;
 
+    //- Control particles along the edges, this many kernel radii apart
+    const scalar edgeSpacing_;
+
     //- The nodes taken from each frame: indices, positions, kernel lengths
     List<labelList> nodeIds_;
     List<pointField> nodes_;
@@ -91,6 +102,10 @@ class keyFrame
 
     //- The shape term (`shape { attraction; falloff; }`), if given
     autoPtr<targetPull> pull_;
+
+    //- Append frame f's edge particles to its nodes (hAll: every node's
+    //  kernel length)
+    void addEdgeParticles(const label f, const scalarField& hAll);
 
     //- Tracks from points a (lengths ha) to frame n+1's nodes
     List<track> match(const pointField& a, const scalarField& ha, const label n) const;
