@@ -13,6 +13,7 @@ COST_COLUMNS                 the cost columns of with_cost/solver_timing
 tradeoff(ax, rows, x, y, ylabel)  control against realism: each family's
                              sweep as a line, its variants as open markers
 """
+import itertools
 import os
 import re
 
@@ -53,6 +54,27 @@ def print_table(rows, cols):
     print(' '.join(f'{h:>{w}}' for (_, h, _), w in zip(cols, width)))
     for r in rows:
         print(' '.join(f'{r[k]:>{w}{f}}' for (k, _, f), w in zip(cols, width)))
+
+
+def markdown_table(rows, cols):
+    """rows (dicts) as a Markdown table; cols: (key, header, format)."""
+    lines = ['| ' + ' | '.join(h for _, h, _ in cols) + ' |',
+             '|' + '|'.join('---' for _ in cols) + '|']
+    for r in rows:
+        lines.append('| ' + ' | '.join(f'{r[k]:{f}}' for k, _, f in cols) + ' |')
+    return '\n'.join(lines) + '\n'
+
+
+def replace_section(path, name, text):
+    """Put text between the lines '<!-- NAME: ... -->' and '<!-- end NAME -->'
+    of the file at path (the part of a README a script writes)."""
+    with open(path) as f:
+        lines = f.read().split('\n')
+    begin = next(i for i, l in enumerate(lines) if l.startswith(f'<!-- {name}:'))
+    end = next(i for i, l in enumerate(lines) if l.startswith(f'<!-- end {name}'))
+    lines[begin + 1:end] = text.rstrip('\n').split('\n')
+    with open(path, 'w') as f:
+        f.write('\n'.join(lines))
 
 
 def components(n, edges):
@@ -100,7 +122,7 @@ def tradeoff(ax, rows, x, y, ylabel):
     (annotated s), its variants as open markers, none (if y is finite) as
     a black square."""
     colours = {'force': 'tab:blue', 'velocity': 'tab:red'}
-    markers = iter('sD^v<>')
+    markers = itertools.cycle('sD^v<>phX*P')
     variant_marker = {}
     runs = [(run_name(r['run']), r) for r in rows if r['run'] != 'none']
     for family, colour in colours.items():

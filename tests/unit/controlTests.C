@@ -232,6 +232,36 @@ TEST(keyFrameControl, shapeTermPullsStrayFluidIn)
     EXPECT_NEAR(mag(s.a[2]), 10, 0.2);
     EXPECT_GT(-(s.a[2] & dir1), 0.999*mag(s.a[2]));
 
+    // Between two different frames (radius 1 at t = 0, 2 at t = 1) the
+    // signed distances blend with the frame weight, and follow it without
+    // the particles moving: at r = 1.45, w 0.5 gives phi -0.05 (inside, no
+    // pull), w 0.25 gives 0.2 (outside: the full pull); r = 1.52 at w 0.5
+    // gives 0.02 (the ramp: 4)
+    targetShape::New(dict("type sphere; centre (0 0 0); radius 2;"))->writeSTL(0.05, dir/"big.stl");
+    const autoPtr<controlModel> grow = controlModel::New
+    (
+        dict
+        (
+            "control { type keyFrame; target { type reebGraph; levels 4; frames"
+            " ({ time 0; surface ball.stl; } { time 1; surface big.stl; }); }"
+            " shape { attraction 10; falloff 0.05; } }"
+        ),
+        dir
+    );
+    s.setSize(2);
+    s.a = Zero;
+    s.id[0] = 0;
+    s.id[1] = 1;
+    s.x[0] = 1.45*dir1;
+    s.x[1] = 1.52*dir1;
+    grow->addShapeAccelerations(s, 0.5);
+    EXPECT_EQ(mag(s.a[0]), 0);
+    EXPECT_NEAR(mag(s.a[1]), 4, 0.2);
+    s.a = Zero;
+    grow->addShapeAccelerations(s, 0.25);
+    EXPECT_NEAR(mag(s.a[0]), 10, 0.2);
+    EXPECT_GT(-(s.a[0] & dir1), 0.999*mag(s.a[0]));
+
     auto err = [&](const std::string& d)
     {
         return ioErrorOf([&]{ controlModel::New(dict("control {" + d + "}"), dir); });

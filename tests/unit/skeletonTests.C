@@ -530,3 +530,30 @@ TEST_F(skeletonShapes, contourModelFitsKernelsToTheContour)
     EXPECT_NEAR(s.h[1], h*(b*wc + 1 - b), 0.01*h*wc);
     EXPECT_EQ(s.h[2], h);
 }
+
+
+// The mesher orders its work by memory addresses; meshSurface gives it an
+// arena of its own (meshArena.H), so one dictionary gives one surface
+// whatever the heap holds: the same torus meshed twice, with the heap
+// churned by differently sized blocks in between, point for point. (With
+// the heap's addresses it meshed differently in each case folder.)
+TEST(targetShape, sameDictionarySameSurface)
+{
+    const autoPtr<targetShape> torus
+    (
+        targetShape::New(dict("type torus; centre (0 0 0); axis (0 1 0); R 1; r 0.3;"))
+    );
+    pointField p1, p2;
+    faceList f1, f2;
+    torus->meshSurface(0.1, p1, f1);
+    std::vector<std::vector<char>> churn;
+    for (int k = 1; k < 200; ++k) churn.emplace_back(37*k % 1013 + 8);
+    torus->meshSurface(0.1, p2, f2);
+    ASSERT_EQ(p1.size(), p2.size());
+    ASSERT_EQ(f1.size(), f2.size());
+    label samePoints = 0, sameFaces = 0;
+    forAll(p1, i) samePoints += p1[i] == p2[i];
+    forAll(f1, i) sameFaces += f1[i] == f2[i];
+    EXPECT_EQ(samePoints, p1.size());
+    EXPECT_EQ(sameFaces, f1.size());
+}

@@ -16,7 +16,10 @@ Description
     a particle inside), the coverage (the fraction of sample points inside the target,
     on a lattice at the fluid's mean spacing in the run's plane, with a
     fluid particle within that spacing), the largest compression
-    max(rho/rho0 - 1) and the kinetic energy. Prints a table and writes
+    max(rho/rho0 - 1), the kinetic energy, the mean compression max(rho/rho0 - 1, 0) (the
+    free surface's density deficit left out), and
+    the inside fraction and coverage of the frame last passed (how well a
+    shape holds after its time). Prints a table and writes
     postProcessing/targetMetrics/<cloud>.dat.
 
 Usage
@@ -95,8 +98,10 @@ int main(int argc, char *argv[])
 
     mkDir(runTime.path()/"postProcessing"/"targetMetrics");
     OFstream out(runTime.path()/"postProcessing"/"targetMetrics"/(cloudName + ".dat"));
-    out << "# time frame inside meanDistance coverage densityError KE" << nl;
-    Info<< "    time  frame  inside  distance  coverage  rho error        KE" << nl;
+    out << "# time frame inside meanDistance coverage densityError KE"
+        << " meanDensityError passedFrame insidePassed coveragePassed" << nl;
+    Info<< "    time  frame  inside  distance  coverage  rho error        KE"
+        << "  passed  inside  coverage" << nl;
 
     for (const instant& inst : times)
     {
@@ -109,51 +114,66 @@ int main(int argc, char *argv[])
 
         label f = 0;
         while (f + 1 < frameTime.size() && frameTime[f] < inst.value() - SMALL) ++f;
-        const targetSurface& S = target[f];
+        // The frame last passed (at or before this time; before the
+        // first, the first), for how well a shape holds after its time
+        label fp = f;
+        while (fp > 0 && frameTime[fp] > inst.value() + SMALL) --fp;
 
         pointField x(cloud.size());
         label i = 0;
         for (const passiveParticle& p : cloud) x[i++] = p.position();
 
-        label nInside = 0, nOut = 0;
-        scalar dOut = 0;
-        forAll(x, k)
-        {
-            if (S.inside(x[k])) { ++nInside; }
-            else { ++nOut; dOut += mag(S.signedDistance(x[k])); }
-        }
-
-        // Coverage: lattice points inside the target at the fluid's spacing
+        // Inside fraction, mean distance and coverage against one target
         const label nD = emptyDir >= 0 ? 2 : 3;
         const scalar spacing = Foam::pow(average(m/rho), 1.0/nD);
-        const boundBox bb = S.bounds();
-        label nSample = 0, nCovered = 0;
-        for (scalar a = bb.min().x(); a <= bb.max().x(); a += spacing)
-        for (scalar b = bb.min().y(); b <= bb.max().y(); b += spacing)
-        for (scalar c = (emptyDir == 2 ? zMid : bb.min().z()); c <= (emptyDir == 2 ? zMid : bb.max().z()); c += spacing)
+        auto measure = [&](const targetSurface& S)
         {
-            const point p(a, b, c);
-            if (!S.inside(p)) continue;
-            ++nSample;
-            for (const point& q : x)
+            label nInside = 0, nOut = 0;
+            scalar dOut = 0;
+            forAll(x, k)
             {
-                if (magSqr(q - p) < sqr(spacing)) { ++nCovered; break; }
+                if (S.inside(x[k])) { ++nInside; }
+                else { ++nOut; dOut += mag(S.signedDistance(x[k])); }
             }
-        }
 
-        scalar err = 0, ke = 0;
+            // Coverage: lattice points inside the target at the fluid's spacing
+            const boundBox bb = S.bounds();
+            label nSample = 0, nCovered = 0;
+            for (scalar a = bb.min().x(); a <= bb.max().x(); a += spacing)
+            for (scalar b = bb.min().y(); b <= bb.max().y(); b += spacing)
+            for (scalar c = (emptyDir == 2 ? zMid : bb.min().z()); c <= (emptyDir == 2 ? zMid : bb.max().z()); c += spacing)
+            {
+                const point p(a, b, c);
+                if (!S.inside(p)) continue;
+                ++nSample;
+                for (const point& q : x)
+                {
+                    if (magSqr(q - p) < sqr(spacing)) { ++nCovered; break; }
+                }
+            }
+            return FixedList<scalar, 3>
+            ({
+                scalar(nInside)/x.size(),
+                nOut ? dOut/x.size() : 0,
+                nSample ? scalar(nCovered)/nSample : 0
+            });
+        };
+        const FixedList<scalar, 3> next = measure(target[f]);
+        const FixedList<scalar, 3> passed = fp == f ? next : measure(target[fp]);
+
+        scalar err = 0, meanErr = 0, ke = 0;
         forAll(rho, k)
         {
             err = max(err, rho[k]/rho0 - 1);
+            meanErr += max(rho[k]/rho0 - 1, scalar(0))/rho.size();
             ke += 0.5*m[k]*magSqr(U[k]);
         }
-        const scalar inside = scalar(nInside)/x.size();
-        const scalar dist = nOut ? dOut/x.size() : 0;
-        const scalar coverage = nSample ? scalar(nCovered)/nSample : 0;
-        out << inst.value() << ' ' << f << ' ' << inside << ' ' << dist << ' '
-            << coverage << ' ' << err << ' ' << ke << nl;
-        Info<< "  " << inst.name() << "  " << f << "  " << inside << "  " << dist
-            << "  " << coverage << "  " << err << "  " << ke << nl;
+        out << inst.value() << ' ' << f << ' ' << next[0] << ' ' << next[1] << ' '
+            << next[2] << ' ' << err << ' ' << ke << ' ' << meanErr << ' ' << fp
+            << ' ' << passed[0] << ' ' << passed[2] << nl;
+        Info<< "  " << inst.name() << "  " << f << "  " << next[0] << "  " << next[1]
+            << "  " << next[2] << "  " << err << "  " << ke << "  " << fp << "  "
+            << passed[0] << "  " << passed[2] << nl;
     }
     Info<< nl << "Wrote " << out.name() << nl << "End" << nl << endl;
     return 0;

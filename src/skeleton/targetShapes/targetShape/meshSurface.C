@@ -1,5 +1,10 @@
 #include "targetShape.H"
+#include "meshArena.H"
+#include <sys/mman.h>
 
+// Before any CGAL header: the mesher's containers take their memory from
+// the arena, so its address-ordered queues repeat (meshArena.H)
+#define CGAL_ALLOCATOR(T) Foam::meshArenaAllocator<T>
 #include <CGAL/Surface_mesh_default_triangulation_3.h>
 #include <CGAL/Complex_2_in_triangulation_3.h>
 #include <CGAL/make_surface_mesh.h>
@@ -10,6 +15,31 @@
 #include <functional>
 #include <vector>
 #include <array>
+
+char* Foam::meshArena::base_ = nullptr;
+std::size_t Foam::meshArena::used_ = 0;
+std::size_t Foam::meshArena::size_ = std::size_t(8) << 30;
+
+
+void* Foam::meshArena::allocate(std::size_t n)
+{
+    if (!base_)
+    {
+        void* p = mmap
+        (
+            nullptr, size_, PROT_READ | PROT_WRITE,
+            MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0
+        );
+        if (p == MAP_FAILED) throw std::bad_alloc();
+        base_ = static_cast<char*>(p);
+    }
+    const std::size_t a = alignof(std::max_align_t);
+    const std::size_t start = (used_ + a - 1)/a*a;
+    if (start + n > size_) throw std::bad_alloc();
+    used_ = start + n;
+    return base_ + start;
+}
+
 
 void Foam::targetShape::meshSurface
 (
@@ -31,6 +61,7 @@ void Foam::targetShape::meshSurface
     CGAL::get_default_random() = CGAL::Random(0);
     for (const targetShape& piece : pieces())
     {
+        meshArena::rewind();
         Tr tr;
         C2t3 c2t3(tr);
         const auto b = piece.bounds();

@@ -49,11 +49,14 @@ void Foam::targetPull::apply
     {
         // New entries are stale by construction (frame -1)
         x0_.setSize(idMax + 1, Zero);
-        phi0_.setSize(idMax + 1, Zero);
-        grad0_.setSize(idMax + 1, Zero);
+        phiA_.setSize(idMax + 1, Zero);
+        phiB_.setSize(idMax + 1, Zero);
+        gradA_.setSize(idMax + 1, Zero);
+        gradB_.setSize(idMax + 1, Zero);
         frame0_.setSize(idMax + 1, -1);
-        w0_.setSize(idMax + 1, Zero);
     }
+    // After the last frame A and B are one surface
+    const bool blend = &A != &B;
     // The trees' lazily built parts, before the parallel queries
     {
         vector g;
@@ -64,25 +67,21 @@ void Foam::targetPull::apply
     for (label i = 0; i < n0; ++i)
     {
         const label k = s.id[i];
-        const scalar moved = mag(s.x[i] - x0_[k]);
-        if
-        (
-            frame0_[k] != n || mag(w - w0_[k]) > 0.01
-         || moved > max(0.5*mag(phi0_[k]), 0.25*falloff_)
-        )
+        const vector dx = s.x[i] - x0_[k];
+        scalar phiA = phiA_[k] + (gradA_[k] & dx);
+        scalar phiB = phiB_[k] + (gradB_[k] & dx);
+        const scalar phiOld = (1 - w)*(phiA_[k]) + w*(blend ? phiB_[k] : phiA_[k]);
+        if (frame0_[k] != n || mag(dx) > max(0.5*mag(phiOld), 0.25*falloff_))
         {
-            vector gA, gB(Zero);
-            scalar phi = distance(A, s.x[i], gA);
-            if (w > 0) phi = (1 - w)*phi + w*distance(B, s.x[i], gB);
             x0_[k] = s.x[i];
-            phi0_[k] = phi;
-            grad0_[k] = (1 - w)*gA + w*gB;
+            phiA_[k] = phiA = distance(A, s.x[i], gradA_[k]);
+            if (blend) phiB_[k] = phiB = distance(B, s.x[i], gradB_[k]);
             frame0_[k] = n;
-            w0_[k] = w;
         }
-        vector g = grad0_[k];
-        const scalar phi = phi0_[k] + (g & (s.x[i] - x0_[k]));
+        if (!blend) phiB = phiA;
+        const scalar phi = (1 - w)*phiA + w*phiB;
         if (phi <= 0) continue;
+        vector g = (1 - w)*gradA_[k] + w*(blend ? gradB_[k] : gradA_[k]);
         if (s.emptyDir >= 0) g[s.emptyDir] = 0;
         const scalar mg = mag(g);
         if (mg < SMALL) continue;

@@ -16,12 +16,13 @@ Description
     squeezing what is already in place (Thuerey et al. 2006's bounded
     attraction; Shi & Yu 2005's shape potential).
 
-    Cost: the exact phi (a distance and an inside query on the surface
-    trees) is refreshed for a particle only when it has moved more than
-    max(|phi|/2, falloff/4) since, or the frame blend moved by 0.01; in
-    between phi is extrapolated along the stored gradient (a signed
-    distance changes at most as fast as the particle moves). Refreshes
-    run in parallel.
+    Cost: each frame's exact phi_n (a distance and an inside query on its
+    surface tree) is kept per particle and refreshed only when the
+    particle has moved more than max(|phi|/2, falloff/4) since, or the
+    pair of frames changed; in between each is extrapolated along its
+    stored gradient (a signed distance changes at most as fast as the
+    particle moves) and the two are blended at the current w, so the
+    blend itself needs no query. Refreshes run in parallel.
 
 SourceFiles
     targetPull.C
@@ -43,13 +44,12 @@ class targetPull
     const scalar attraction_;
     const scalar falloff_;
 
-    //- Per particle id: where phi was last computed, phi, its gradient,
-    //  and the frame and blend weight it was computed for
+    //- Per particle id: where the distances were last computed, each
+    //  frame's phi and gradient there (A: frame n, B: frame n+1), and n
     mutable pointField x0_;
-    mutable scalarField phi0_;
-    mutable vectorField grad0_;
+    mutable scalarField phiA_, phiB_;
+    mutable vectorField gradA_, gradB_;
     mutable labelList frame0_;
-    mutable scalarField w0_;
 
 public:
 
