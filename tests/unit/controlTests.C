@@ -269,7 +269,9 @@ TEST(keyFrameControl, shapeTermPullsStrayFluidIn)
     EXPECT_NE(err("type keyFrame; " + target + "shape { attraction 10; falloff -1; }").find("falloff -1"),
               std::string::npos);
     EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); speed 1; shape { attraction 10; falloff 0.05; }")
-              .find("a pathLine has none"), std::string::npos);
+              .find("a pathLine has no target"), std::string::npos);
+    EXPECT_NE(err("type pathLine; points ((0 0 0) (1 0 0)); speed 1; edgeSpacing 0.5;")
+              .find("edgeSpacing: a keyFrame option"), std::string::npos);
     rmDir(dir);
 }
 

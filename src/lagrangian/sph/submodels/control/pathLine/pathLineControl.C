@@ -26,11 +26,16 @@ Foam::controlModels::pathLine::pathLine
     nParticles_(dict.getOrDefault<label>("particles", 1)),
     hc_(0)
 {
-    if (dict.found("shape"))
+    // The keyFrame options need a target's surface and skeleton
+    for (const word key : {"shape", "edgeSpacing"})
     {
-        FatalIOErrorInFunction(dict)
-            << "shape: the shape term pulls fluid into a target surface;"
-            << " a pathLine has none (use type keyFrame)" << exit(FatalIOError);
+        if (dict.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << key << ": a keyFrame option (the shape term, control"
+                << " particles along a target's skeleton); a pathLine has no"
+                << " target (use type keyFrame)" << exit(FatalIOError);
+        }
     }
     // The skeleton library's path: its checks, its spline
     const skeletonModels::pathLine path(dict, surfaceDir);
