@@ -14,6 +14,7 @@
 #include "OSspecific.H"
 #include "targetSurface.H"
 #include "sphKernel.H"
+#include "mathematicalConstants.H"
 #include <unistd.h>
 
 #include <algorithm>
@@ -359,5 +360,77 @@ TEST(keyFrameControl, edgeParticlesCoverTheVolume)
     label n;
     EXPECT_NE(ioErrorOf([&]{ coverage("rod", "edgeSpacing -1;", n); }).find("edgeSpacing -1"),
               std::string::npos);
+    rmDir(dir);
+}
+
+
+// Volume parcels (`parcels n`): a unit ball cut into 60 parcels of about
+// equal volume (the largest under 1.6 times the smallest, measured 1.38;
+// their volumes, 4/3 pi h^3 each, sum to the ball's within 3 %, 2.4 %),
+// whose supports cover it (99 % of random points; 100 %); and between two
+// frames of the same ball, the second moved by (3 0 0), the one-to-one
+// matching is that translation: the control particles move at (3 0 0)
+// m/s to 5 % on average (0.11 m/s; the two meshes differ, so the
+// parcels do a little). Negative counts, or parcels with edgeSpacing, are
+// refused.
+TEST(keyFrameControl, parcelsCoverTheVolumeAndTransportIt)
+{
+    char tmpl[] = "/tmp/controlTests.XXXXXX";
+    const fileName dir(mkdtemp(tmpl));
+    targetShape::New(dict("type sphere; centre (0 0 0); radius 1;"))->writeSTL(0.05, dir/"ball.stl");
+    targetShape::New(dict("type sphere; centre (3 0 0); radius 1;"))->writeSTL(0.05, dir/"moved.stl");
+    sphFluidState s;
+    s.nDim = 3;
+    s.setSize(8);
+    forAll(s.x, i)
+    {
+        s.x[i] = point(0.5*(i % 2) - 0.25, 0.5*((i/2) % 2) - 0.25, 0.5*(i/4) - 0.25);
+        s.h[i] = 0.1;
+        s.id[i] = i;
+    }
+    const std::string frames =
+        " target { type reebGraph; levels 4; frames ({ time 0; surface ball.stl; }"
+        " { time 1; surface ball.stl; } { time 2; surface moved.stl; }); } ";
+    autoPtr<controlModel> c = controlModel::New(dict("control { type keyFrame; parcels 60;" + frames + "}"), dir);
+    c->initialise(s, 0, pointField());
+
+    // Between the second and third frames: the translation
+    c->move(1.5);
+    ASSERT_EQ(c->positions().size(), 60);
+    scalar meanErr = 0;
+    for (const vector& U : c->velocities()) meanErr += mag(U - vector(3, 0, 0))/60;
+    EXPECT_LT(meanErr, 0.15);
+
+    // At the last frame: the parcels of the moved ball
+    c->move(2);
+    const pointField& x = c->positions();
+    const scalarField& h = c->lengths();
+    scalar vSum = 0;
+    for (const scalar r : h) vSum += 4.0/3*constant::mathematical::pi*pow3(r);
+    EXPECT_NEAR(vSum, 4.0/3*constant::mathematical::pi, 0.03*4.0/3*constant::mathematical::pi);
+    EXPECT_LT(pow3(max(h)/min(h)), 1.6);
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    label n = 0, covered = 0;
+    while (n < 3000)
+    {
+        const vector r(u(gen), u(gen), u(gen));
+        if (mag(r) >= 1) continue;
+        ++n;
+        const point p = point(3, 0, 0) + r;
+        forAll(x, k)
+        {
+            if (mag(p - x[k]) < sphKernel::kappa*h[k]) { ++covered; break; }
+        }
+    }
+    Info<< "parcels: mean velocity error " << meanErr << " m/s, volume " << vSum
+        << ", largest/smallest " << pow3(max(h)/min(h)) << ", coverage "
+        << scalar(covered)/n << endl;
+    EXPECT_GT(scalar(covered)/n, 0.99);
+
+    EXPECT_NE(ioErrorOf([&]{ controlModel::New(dict("control { type keyFrame; parcels -1;" + frames + "}"), dir); })
+              .find("parcels -1"), std::string::npos);
+    EXPECT_NE(ioErrorOf([&]{ controlModel::New(dict("control { type keyFrame; parcels 10; edgeSpacing 0.5;" + frames + "}"), dir); })
+              .find("cannot go with it"), std::string::npos);
     rmDir(dir);
 }

@@ -1,5 +1,7 @@
 #include "keyFrameControl.H"
 #include "minCostAssignment.H"
+#include "volumeParcels.H"
+#include "targetSurface.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -23,6 +25,7 @@ Foam::controlModels::keyFrame::keyFrame
     controlModel(dict, surfaceDir),
     frames_(dict.subDict("target"), surfaceDir),
     edgeSpacing_(dict.getOrDefault<scalar>("edgeSpacing", 0)),
+    parcels_(dict.getOrDefault<label>("parcels", 0)),
     pull_(dict.found("shape") ? new targetPull(dict.subDict("shape")) : nullptr)
 {
     if (frames_.size() < 2)
@@ -37,6 +40,13 @@ Foam::controlModels::keyFrame::keyFrame
             << "edgeSpacing " << edgeSpacing_ << " must be >= 0 (kernel radii"
             << " between control particles along the skeleton's edges;"
             << " 0: nodes only)" << exit(FatalIOError);
+    }
+    if (parcels_ < 0 || (parcels_ > 0 && edgeSpacing_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "parcels " << parcels_ << ": the number of volume parcels per"
+            << " frame must be >= 0 (0: the skeleton's nodes), and it replaces"
+            << " the nodes, so edgeSpacing cannot go with it" << exit(FatalIOError);
     }
     const bool critical = skeleton::criticalOnly(dict, "all");
     nodeIds_.setSize(frames_.size());
@@ -204,6 +214,15 @@ void Foam::controlModels::keyFrame::initialise
         forAll(nodeIds_[f], k) nodes_[f][k] = sk.nodes()[nodeIds_[f][k]].position;
         nodeH_[f] = scalarField(UIndirectList<scalar>(hAll, nodeIds_[f]));
         addEdgeParticles(f, hAll);
+        if (parcels_ > 0)
+        {
+            volumeParcels
+            (
+                *sk.surface(), parcels_, s.emptyDir,
+                s.emptyDir >= 0 && s.size() ? s.x[0][s.emptyDir] : 0,
+                nodes_[f], nodeH_[f]
+            );
+        }
     }
 
     // Frame 0's control particles: at the fluid particles nearest to its

@@ -31,6 +31,15 @@ Description
     that the kernels' union covers the target between and beyond the
     nodes as well; they are matched with the nodes by the same rule.
 
+    `parcels n` (default 0: the skeleton's nodes) puts the control
+    particles on the frames' volumes instead: each frame cut into n parcels
+    of about equal volume (volumeParcels.H), a control particle at each
+    parcel's centroid with h = the parcel's equivalent radius, and frame
+    n's parcels matched one to one with frame n+1's by the same
+    minimum-cost rule, which for equal counts of equal volumes is a
+    transport of the fluid's volume: fluid that fills a part of one frame
+    is carried to where the next frame needs it.
+
     A control particle's kernel length fits its node's level contour: h_c
     = mean(rho_k)/kappa (skeleton::contourWeight, the contour model's
     w_c R), interpolated along the track, then (by default) scaled by
@@ -52,6 +61,7 @@ Description
             }
             nodes           all;
             edgeSpacing     0.5;        // kernel radii; 0: nodes only
+            parcels         0;          // n > 0: n volume parcels per frame
             shape           { attraction 20; falloff 0.01; } // targetPull.H
             interpretation  force;
             attraction      20;
@@ -91,6 +101,9 @@ class keyFrame
 
     //- Control particles along the edges, this many kernel radii apart
     const scalar edgeSpacing_;
+
+    //- Volume parcels per frame in place of the nodes (0: nodes)
+    const label parcels_;
 
     //- The nodes taken from each frame: indices, positions, kernel lengths
     List<labelList> nodeIds_;
