@@ -98,7 +98,10 @@ def clusters(x, link):
 
 
 def run_name(name):
-    """(family, strength, variant) of '<family>-s<strength>[-<variant>]'."""
+    """(family, strength, variant) of '<family>-s<strength>[-<variant>]';
+    none and its variants ('none-g') are the family none at strength 0."""
+    if name.split('-')[0] == 'none':
+        return 'none', 0.0, name[5:]
     family, rest = name.split('-s', 1)
     strength, _, variant = rest.partition('-')
     return family, float(strength), variant
@@ -107,8 +110,9 @@ def run_name(name):
 def family_colour(name, names):
     """Colour of run `name` ('none' or '<family>-s<strength>[-<variant>]') among names."""
     import matplotlib.pyplot as plt
-    if name == 'none':
-        return 'k'
+    family, strength, variant = run_name(name)
+    if family == 'none':
+        return 'grey' if variant else 'k'
     family, strength, _ = run_name(name)
     sweep = sorted(run_name(n)[1] for n in names
                    if n != 'none' and run_name(n)[0] == family and not run_name(n)[2])
