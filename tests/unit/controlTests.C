@@ -41,6 +41,42 @@ std::string ioErrorOf(const std::function<void()>& f)
     return "";
 }
 
+//- A side^3 block of fluid particles (only positions, lengths and ids
+//  are read), spacing apart along each axis, centred on the origin
+sphFluidState blockFluid(const label side, const vector& spacing, const scalar h)
+{
+    sphFluidState s;
+    s.nDim = 3;
+    s.setSize(side*side*side);
+    const vector offset = 0.5*(side - 1)*spacing;
+    forAll(s.x, i)
+    {
+        const vector ijk(i % side, (i/side) % side, i/(side*side));
+        s.x[i] = cmptMultiply(spacing, ijk) - offset;
+        s.h[i] = h;
+        s.id[i] = i;
+    }
+    return s;
+}
+
+//- Fraction of the samples within some control particle's support kappa h_c
+scalar coveredFraction(const pointField& samples, const controlModel& c)
+{
+    label covered = 0;
+    for (const point& p : samples)
+    {
+        forAll(c.positions(), k)
+        {
+            if (mag(p - c.positions()[k]) < sphKernel::kappa*c.lengths()[k])
+            {
+                ++covered;
+                break;
+            }
+        }
+    }
+    return scalar(covered)/samples.size();
+}
+
 } // End anonymous namespace
 
 
@@ -295,16 +331,8 @@ TEST(keyFrameControl, edgeParticlesCoverTheVolume)
         ->writeSTL(0.04, dir/"rod.stl");
     targetShape::New(dict("type sphere; centre (0 0 0); radius 1;"))->writeSTL(0.05, dir/"ball.stl");
 
-    // A fluid to start from (only its positions and lengths are read)
-    sphFluidState s;
-    s.nDim = 3;
-    s.setSize(27);
-    forAll(s.x, i)
-    {
-        s.x[i] = point(0.1*(i % 3) - 0.1, 0.1*((i/3) % 3) - 0.1, 0.5*(i/9) - 0.5);
-        s.h[i] = 0.05;
-        s.id[i] = i;
-    }
+    // A fluid to start from
+    const sphFluidState s = blockFluid(3, vector(0.1, 0.1, 0.5), 0.05);
     auto coverage = [&](const word& target, const std::string& extra, label& nControl)
     {
         const targetSurface surface(dir/target + ".stl", dictionary(), "surface");
@@ -330,19 +358,7 @@ TEST(keyFrameControl, edgeParticlesCoverTheVolume)
         c->initialise(s, 0, pointField());
         c->move(1);
         nControl = c->positions().size();
-        label covered = 0;
-        for (const point& p : samples)
-        {
-            forAll(c->positions(), k)
-            {
-                if (mag(p - c->positions()[k]) < sphKernel::kappa*c->lengths()[k])
-                {
-                    ++covered;
-                    break;
-                }
-            }
-        }
-        return scalar(covered)/samples.size();
+        return coveredFraction(samples, c());
     };
     for (const word target : {"rod", "ball"})
     {
@@ -353,7 +369,10 @@ TEST(keyFrameControl, edgeParticlesCoverTheVolume)
             << " particles), with edges " << withEdges << " (" << nCover << ")" << endl;
         EXPECT_GT(nCover, nNodes);
         // The sphere's wide slabs are covered by their nodes already
-        if (target == "rod") EXPECT_LT(nodesOnly, 0.6);
+        if (target == "rod")
+        {
+            EXPECT_LT(nodesOnly, 0.6);
+        }
         EXPECT_GE(withEdges, nodesOnly) << target;
         EXPECT_GT(withEdges, 0.95) << target;
     }
@@ -379,15 +398,7 @@ TEST(keyFrameControl, parcelsCoverTheVolumeAndTransportIt)
     const fileName dir(mkdtemp(tmpl));
     targetShape::New(dict("type sphere; centre (0 0 0); radius 1;"))->writeSTL(0.05, dir/"ball.stl");
     targetShape::New(dict("type sphere; centre (3 0 0); radius 1;"))->writeSTL(0.05, dir/"moved.stl");
-    sphFluidState s;
-    s.nDim = 3;
-    s.setSize(8);
-    forAll(s.x, i)
-    {
-        s.x[i] = point(0.5*(i % 2) - 0.25, 0.5*((i/2) % 2) - 0.25, 0.5*(i/4) - 0.25);
-        s.h[i] = 0.1;
-        s.id[i] = i;
-    }
+    const sphFluidState s = blockFluid(2, vector(0.5, 0.5, 0.5), 0.1);
     const std::string frames =
         " target { type reebGraph; levels 4; frames ({ time 0; surface ball.stl; }"
         " { time 1; surface ball.stl; } { time 2; surface moved.stl; }); } ";
@@ -403,7 +414,6 @@ TEST(keyFrameControl, parcelsCoverTheVolumeAndTransportIt)
 
     // At the last frame: the parcels of the moved ball
     c->move(2);
-    const pointField& x = c->positions();
     const scalarField& h = c->lengths();
     scalar vSum = 0;
     for (const scalar r : h) vSum += 4.0/3*constant::mathematical::pi*pow3(r);
@@ -411,22 +421,17 @@ TEST(keyFrameControl, parcelsCoverTheVolumeAndTransportIt)
     EXPECT_LT(pow3(max(h)/min(h)), 1.6);
     std::mt19937 gen(5);
     std::uniform_real_distribution<double> u(-1, 1);
-    label n = 0, covered = 0;
-    while (n < 3000)
+    pointField samples;
+    while (samples.size() < 3000)
     {
         const vector r(u(gen), u(gen), u(gen));
-        if (mag(r) >= 1) continue;
-        ++n;
-        const point p = point(3, 0, 0) + r;
-        forAll(x, k)
-        {
-            if (mag(p - x[k]) < sphKernel::kappa*h[k]) { ++covered; break; }
-        }
+        if (mag(r) < 1) samples.append(point(3, 0, 0) + r);
     }
+    const scalar covered = coveredFraction(samples, c());
     Info<< "parcels: mean velocity error " << meanErr << " m/s, volume " << vSum
         << ", largest/smallest " << pow3(max(h)/min(h)) << ", coverage "
-        << scalar(covered)/n << endl;
-    EXPECT_GT(scalar(covered)/n, 0.99);
+        << covered << endl;
+    EXPECT_GT(covered, 0.99);
 
     EXPECT_NE(ioErrorOf([&]{ controlModel::New(dict("control { type keyFrame; parcels -1;" + frames + "}"), dir); })
               .find("parcels -1"), std::string::npos);

@@ -202,6 +202,16 @@ void Foam::controlModels::keyFrame::initialise
     forAll(nodeH_, f)
     {
         const skeleton& sk = frames_.frame(f);
+        if (parcels_ > 0)
+        {
+            volumeParcels
+            (
+                *sk.surface(), parcels_, s.emptyDir,
+                s.emptyDir >= 0 && s.size() ? s.x[0][s.emptyDir] : 0,
+                nodes_[f], nodeH_[f]
+            );
+            continue;
+        }
         scalarField hAll(sk.size());
         forAll(hAll, c)
         {
@@ -214,15 +224,6 @@ void Foam::controlModels::keyFrame::initialise
         forAll(nodeIds_[f], k) nodes_[f][k] = sk.nodes()[nodeIds_[f][k]].position;
         nodeH_[f] = scalarField(UIndirectList<scalar>(hAll, nodeIds_[f]));
         addEdgeParticles(f, hAll);
-        if (parcels_ > 0)
-        {
-            volumeParcels
-            (
-                *sk.surface(), parcels_, s.emptyDir,
-                s.emptyDir >= 0 && s.size() ? s.x[0][s.emptyDir] : 0,
-                nodes_[f], nodeH_[f]
-            );
-        }
     }
 
     // Frame 0's control particles: at the fluid particles nearest to its

@@ -55,7 +55,7 @@ void Foam::targetPull::apply
         gradB_.setSize(idMax + 1, Zero);
         frame0_.setSize(idMax + 1, -1);
     }
-    // After the last frame A and B are one surface
+    // After the last frame A and B are one surface: B's entries copy A's
     const bool blend = &A != &B;
     // The trees' lazily built parts, before the parallel queries
     {
@@ -67,21 +67,28 @@ void Foam::targetPull::apply
     for (label i = 0; i < n0; ++i)
     {
         const label k = s.id[i];
-        const vector dx = s.x[i] - x0_[k];
-        scalar phiA = phiA_[k] + (gradA_[k] & dx);
-        scalar phiB = phiB_[k] + (gradB_[k] & dx);
-        const scalar phiOld = (1 - w)*(phiA_[k]) + w*(blend ? phiB_[k] : phiA_[k]);
-        if (frame0_[k] != n || mag(dx) > max(0.5*mag(phiOld), 0.25*falloff_))
+        const scalar phiOld = (1 - w)*phiA_[k] + w*phiB_[k];
+        if (frame0_[k] != n || mag(s.x[i] - x0_[k]) > max(0.5*mag(phiOld), 0.25*falloff_))
         {
             x0_[k] = s.x[i];
-            phiA_[k] = phiA = distance(A, s.x[i], gradA_[k]);
-            if (blend) phiB_[k] = phiB = distance(B, s.x[i], gradB_[k]);
+            phiA_[k] = distance(A, s.x[i], gradA_[k]);
+            if (blend)
+            {
+                phiB_[k] = distance(B, s.x[i], gradB_[k]);
+            }
+            else
+            {
+                phiB_[k] = phiA_[k];
+                gradB_[k] = gradA_[k];
+            }
             frame0_[k] = n;
         }
-        if (!blend) phiB = phiA;
+        const vector dx = s.x[i] - x0_[k];
+        const scalar phiA = phiA_[k] + (gradA_[k] & dx);
+        const scalar phiB = phiB_[k] + (gradB_[k] & dx);
         const scalar phi = (1 - w)*phiA + w*phiB;
         if (phi <= 0) continue;
-        vector g = (1 - w)*gradA_[k] + w*(blend ? gradB_[k] : gradA_[k]);
+        vector g = (1 - w)*gradA_[k] + w*gradB_[k];
         if (s.emptyDir >= 0) g[s.emptyDir] = 0;
         const scalar mg = mag(g);
         if (mg < SMALL) continue;

@@ -15,8 +15,7 @@ void Foam::volumeParcels
 {
     const label nD = emptyDir >= 0 ? 2 : 3;
     const boundBox bb = target.bounds();
-    // Lattice spacing for about 20 points per parcel: the volume (2D: the
-    // plane's cross-section, estimated from a first coarse pass) over 20 n
+    // Inside points of a lattice at spacing s (2D: in the run's plane)
     auto lattice = [&](const scalar s)
     {
         DynamicList<point> p;
@@ -35,6 +34,8 @@ void Foam::volumeParcels
         }
         return pointField(std::move(p));
     };
+    // s for about 20 points per parcel: the volume (2D: the plane's
+    // cross-section) from a coarse pass, over 20 n
     scalar extent = 1;
     for (direction d = 0; d < 3; ++d) if (d != emptyDir) extent *= bb.span()[d];
     const scalar s0 = Foam::pow(extent/(20.0*n), 1.0/nD);
