@@ -3,7 +3,9 @@
     2D and 3D point sets with per-point h varying by a factor 4 (pairs within
     kappa max(h_i, h_j)): pairs() of one set and neighbours() of other query
     points, on grids with cells sized for half, all and 1.7 times the
-    largest support (so queries scan from 1 to 8 cells out); and that sort()
+    largest support (so queries scan from 1 to 8 cells out), over the
+    points' box and over a smaller one (points clamped into the edge
+    cells); and that sort()
     returns a stable permutation grouping points by grid cell.
 \*---------------------------------------------------------------------------*/
 
@@ -88,10 +90,17 @@ std::vector<label> gridList
 void checkAgainstBruteForce(const label nDim, const label n, const scalar h0)
 {
     const PointSet s = randomPoints(nDim, n, h0, nDim);
+    // The points' box, and one of its middle 60 %: the points beyond it
+    // are clamped into the edge cells, which must reach to infinity
+    const boundBox inner
+    (
+        s.box.min() + 0.2*s.box.span(), s.box.max() - 0.2*s.box.span()
+    );
+    for (const boundBox& box : {s.box, inner})
     for (const scalar supportFactor : {0.25, 1.0, 1.7})
     {
         cellGrid grid;
-        grid.reset(s.box, supportFactor*kappa*max(s.h), s.solD);
+        grid.reset(box, supportFactor*kappa*max(s.h), s.solD);
         const labelList order = grid.sort(s.x);
         const pointField xs(permuted(s.x, order));
         const scalarField hs(permuted(s.h, order));

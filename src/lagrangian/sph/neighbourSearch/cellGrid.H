@@ -53,6 +53,23 @@ class cellGrid
 
     FixedList<label, 3> cellCoord(const point& p) const;
 
+    //- The cell along d that holds coordinate x (clamped, as cellCoord)
+    label cellOf(const direction d, const scalar x) const
+    {
+        const scalar s = std::floor((x - origin_[d])*invCellSize_);
+        return s <= 0 ? 0 : s >= n_[d] - 1 ? n_[d] - 1 : label(s);
+    }
+
+    //- Distance along d from p to cell k's slab (0 within it). The edge
+    //  cells also hold the points clamped into them: they reach to infinity
+    scalar gap(const point& p, const direction d, const label k) const
+    {
+        const scalar lo = origin_[d] + k*cellSize_;
+        if (k > 0 && p[d] < lo) return lo - p[d];
+        if (k < n_[d] - 1 && p[d] > lo + cellSize_) return p[d] - lo - cellSize_;
+        return 0;
+    }
+
     label cellIndex(const FixedList<label, 3>& c) const
     {
         return c[0] + n_[0]*(c[1] + n_[1]*c[2]);
@@ -83,14 +100,6 @@ public:
 
     label nCells() const { return n_[0]*n_[1]*n_[2]; }
 
-    //- Cells a query of the given radius must scan on each side (a radius
-    //  of exactly n cells, as the support the grid was sized for, is n
-    //  even after rounding: not n + 1, which would scan 7^d for 5^d cells)
-    label reach(const scalar radius) const
-    {
-        return max(label(1), label(std::ceil(radius*invCellSize_*(1 - 1e-9))));
-    }
-
     //- Bin points; returns order with sorted[k] = x[order[k]]. The caller
     //  must permute x (and its other arrays) before searching
     labelList sort(const pointField& x);
@@ -118,22 +127,29 @@ public:
         neighbourList& nbr
     ) const;
 
-    //- Visit the sorted indices in the cells within r cells of p
+    //- Visit the sorted indices in the cells that reach within radius of
+    //  p: rows farther than radius are skipped and each row is cut to the
+    //  ball's chord, so the scan is a ball of cells, not a cube (half the
+    //  cells in 3D). The callers' radius covers any motion since sort()
     template<class Visit>
-    void forEachNear(const point& p, const label r, const Visit& visit) const
+    void forEachNear(const point& p, const scalar radius, const Visit& visit) const
     {
-        const FixedList<label, 3> c = cellCoord(p);
-        const label z0 = max(c[2] - r, 0), z1 = min(c[2] + r, n_[2] - 1);
-        const label y0 = max(c[1] - r, 0), y1 = min(c[1] + r, n_[1] - 1);
-        const label x0 = max(c[0] - r, 0), x1 = min(c[0] + r, n_[0] - 1);
+        const scalar r2 = radius*radius;
+        const label z0 = cellOf(2, p[2] - radius), z1 = cellOf(2, p[2] + radius);
+        const label y0 = cellOf(1, p[1] - radius), y1 = cellOf(1, p[1] + radius);
         for (label z = z0; z <= z1; ++z)
         {
+            const scalar rz2 = r2 - sqr(gap(p, 2, z));
+            if (rz2 < 0) continue;
             for (label y = y0; y <= y1; ++y)
             {
+                const scalar ry2 = rz2 - sqr(gap(p, 1, y));
+                if (ry2 < 0) continue;
+                const scalar chord = std::sqrt(ry2);
                 // Cells x0..x1 of one row are contiguous in the sorted order
                 const label row = n_[0]*(y + n_[1]*z);
-                const label kEnd = cellStart_[row + x1 + 1];
-                for (label k = cellStart_[row + x0]; k < kEnd; ++k)
+                const label kEnd = cellStart_[row + cellOf(0, p[0] + chord) + 1];
+                for (label k = cellStart_[row + cellOf(0, p[0] - chord)]; k < kEnd; ++k)
                 {
                     visit(k);
                 }

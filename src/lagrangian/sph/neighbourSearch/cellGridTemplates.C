@@ -69,7 +69,7 @@ void Foam::cellGrid::gather
             forEachNear
             (
                 xi,
-                reach(radius(i)),
+                radius(i),
                 [&](const label j)
                 {
                     if (keep(i, j, magSqr(xi - xs[j]))) buf.append(j);

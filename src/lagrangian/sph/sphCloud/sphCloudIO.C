@@ -131,7 +131,7 @@ void Foam::sphCloud::writeEulerian() const
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
     // The particles have moved less than the lists' skin since the sort
-    const label reach = grid_.reach(s.listKappa*max(s.h));
+    const scalar reach = s.listKappa*max(s.h);
     #pragma omp parallel for schedule(static)
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {

@@ -129,7 +129,7 @@ Foam::tmp<Foam::vectorField> Foam::controlModel::smoothedVelocity
 }
 
 
-Foam::controlModel::weightLists Foam::controlModel::weights
+const Foam::controlModel::weightLists& Foam::controlModel::weights
 (
     const sphFluidState& s,
     const sphKernelTable& W,
@@ -139,21 +139,28 @@ Foam::controlModel::weightLists Foam::controlModel::weights
     // The grid was sorted when the lists were built; particles have moved
     // less than the lists' skin since
     const scalar margin = (s.listKappa - W.kappa)*max(s.h);
-    weightLists wl(x_.size());
+    weightLists& wl = weights_;
+    wl.setSize(x_.size());
     const label nc = x_.size();
     #pragma omp parallel for schedule(dynamic, 1)
     for (label c = 0; c < nc; ++c)
     {
         const point& xc = x_[c];
         const scalar hc = h_[c];
-        const scalar W0 = W.W(0, hc);
+        const scalar invW0 = 1/W.W(0, hc);
+        // The cells scanned span a cube: most of its particles lie beyond
+        // the support, rejected on the squared distance before a root
+        const scalar r2Max = sqr(W.kappa*hc);
+        wl[c].clear();
         grid.forEachNear
         (
             xc,
-            grid.reach(W.kappa*hc + margin),
+            W.kappa*hc + margin,
             [&](const label i)
             {
-                const scalar w = W.W(mag(s.x[i] - xc), hc)/W0;
+                const scalar r2 = magSqr(s.x[i] - xc);
+                if (r2 >= r2Max) return;
+                const scalar w = W.W(std::sqrt(r2), hc)*invW0;
                 if (w > 0) wl[c].emplace_back(i, w);
             }
         );
@@ -207,7 +214,7 @@ void Foam::controlModel::addAccelerations
     const scalar rho0
 ) const
 {
-    const weightLists wl(weights(s, W, grid));
+    const weightLists& wl = weights(s, W, grid);
     // Coverage of each control particle by the fluid
     scalarField k(x_.size(), 1);
     if (coverage_ && attraction_ > 0)
@@ -241,7 +248,7 @@ void Foam::controlModel::constrainVelocities
     const label n = s.size();
     scalarField wSum(n, Zero);
     vectorField wU(n, Zero);
-    const weightLists wl(weights(s, W, grid));
+    const weightLists& wl = weights(s, W, grid);
     forAll(wl, c)
     {
         for (const auto& [i, w] : wl[c])

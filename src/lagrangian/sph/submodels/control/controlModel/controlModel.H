@@ -129,9 +129,11 @@ protected:
     ) const;
 
     //- Per control particle c, (i, w_ic) of every fluid particle within
-    //  its support (found in parallel over c, in a fixed order)
+    //  its support (found in parallel over c, in a fixed order), into
+    //  lists kept from step to step so that they allocate only to grow
     typedef List<std::vector<std::pair<label, scalar>>> weightLists;
-    weightLists weights
+    mutable weightLists weights_;
+    const weightLists& weights
     (
         const sphFluidState& s,
         const sphKernelTable& W,

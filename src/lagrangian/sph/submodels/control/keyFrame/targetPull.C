@@ -32,12 +32,18 @@ void Foam::targetPull::apply
     const targetSurface& B = *frames.frame(min(n + 1, frames.size() - 1)).surface();
 
     // Signed distance and its unit gradient: along x - nearest outside,
-    // against it inside (one nearest-point query and one inside test)
-    auto distance = [](const targetSurface& S, const point& x, vector& grad)
+    // against it inside (a nearest-point query, and an inside test unless
+    // the sign is known: phiWas, the distance moved ago, keeps its sign
+    // while |phiWas| > moved, a signed distance changing no faster than x)
+    auto distance = []
+    (
+        const targetSurface& S, const point& x, vector& grad,
+        const scalar phiWas = 0, const scalar moved = GREAT
+    )
     {
         const vector r = x - S.nearest(x);
         const scalar d = mag(r);
-        const bool in = S.inside(x);
+        const bool in = mag(phiWas) > moved ? phiWas < 0 : S.inside(x);
         grad = (in ? -r : r)/max(d, VSMALL);
         return in ? -d : d;
     };
@@ -70,11 +76,13 @@ void Foam::targetPull::apply
         const scalar phiOld = (1 - w)*phiA_[k] + w*phiB_[k];
         if (frame0_[k] != n || mag(s.x[i] - x0_[k]) > max(0.5*mag(phiOld), 0.25*falloff_))
         {
+            const bool same = frame0_[k] == n;
+            const scalar moved = same ? mag(s.x[i] - x0_[k]) : GREAT;
             x0_[k] = s.x[i];
-            phiA_[k] = distance(A, s.x[i], gradA_[k]);
+            phiA_[k] = distance(A, s.x[i], gradA_[k], phiA_[k], moved);
             if (blend)
             {
-                phiB_[k] = distance(B, s.x[i], gradB_[k]);
+                phiB_[k] = distance(B, s.x[i], gradB_[k], phiB_[k], moved);
             }
             else
             {

@@ -22,7 +22,9 @@ Description
     pair of frames changed; in between each is extrapolated along its
     stored gradient (a signed distance changes at most as fast as the
     particle moves) and the two are blended at the current w, so the
-    blend itself needs no query. Refreshes run in parallel.
+    blend itself needs no query. A refresh skips the inside test while the
+    particle has moved less than its last |phi_n| (the sign cannot have
+    changed). Refreshes run in parallel.
 
 SourceFiles
     targetPull.C
