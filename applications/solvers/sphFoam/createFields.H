@@ -37,5 +37,8 @@ if (reportInterval < 1)
 
 Info<< "Constructing SPH cloud " << cloudName << nl << endl;
 sphCloud cloud(cloudName, mesh, g.value());
+autoPtr<pressureSolver> solver(pressureSolver::New(cloud));
+solver->describe(Info);
+Info<< endl;
 
 regimeMonitor regime;

@@ -3,9 +3,10 @@ Application
     sphFoam
 
 Description
-    Weakly compressible SPH solver for free-surface flows. Reads the case's
-    controlDict, constant/g and constant/<cloud>Properties, evolves the
-    cloud with an adaptive time step (capped by maxDeltaT, adjusted to hit
+    SPH solver for free-surface flows. Reads the case's controlDict,
+    constant/g and constant/<cloud>Properties, evolves the cloud with its
+    pressure solver (pressureSolver: wcsph, the default, or dfsph) and the
+    solver's adaptive time step (capped by maxDeltaT, adjusted to hit
     write times) and writes the cloud, optionally with its fields sampled
     on the mesh, at write times. Restarts from any written time. A step
     at or below the controlDict's minDeltaT (default 0), or not a number,
@@ -13,8 +14,8 @@ Description
 
     Writes are crash-safe (safeTimeWrite: a time directory is complete or
     absent); startFrom latestTime skips incomplete latest times left by
-    older runs (timeCompleteness). Warns once when the run leaves the
-    weakly compressible regime (Mach above 0.3, compression above 10 %).
+    older runs (timeCompleteness). Warns once when the run leaves its
+    solver's regime (WCSPH: Mach above 0.3; any: compression above 10 %).
     Serial only for now: -parallel is refused.
 
 Usage
@@ -24,6 +25,7 @@ Usage
 
 #include "fvCFD.H"
 #include "sphCloud.H"
+#include "pressureSolver.H"
 #include "clockValue.H"
 #include "safeTimeWrite.H"
 #include "timeCompleteness.H"
@@ -34,7 +36,8 @@ int main(int argc, char *argv[])
 {
     argList::addNote
     (
-        "Weakly compressible SPH solver (cloud of sphParticles)"
+        "SPH solver (cloud of sphParticles, pressure solver from the cloud's"
+        " properties)"
     );
     argList::addOption("cloud", "name", "cloud name (default: sph)");
     // Each processor would run its own part alone: refuse until parallel
@@ -94,7 +97,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
-        const scalar dt = min(cloud.maxDeltaT(), maxDeltaT);
+        const scalar dt = min(solver->maxDeltaT(), maxDeltaT);
         if (!(dt > minDeltaT))
         {
             FatalIOErrorInFunction(runTime.controlDict())
@@ -109,7 +112,7 @@ int main(int argc, char *argv[])
         ++runTime;
         ++step;
 
-        cloud.evolve(runTime.deltaTValue());
+        solver->step(runTime.deltaTValue());
 
         if (step % reportInterval == 0 || runTime.writeTime())
         {
@@ -144,7 +147,7 @@ int main(int argc, char *argv[])
             }
         }
 
-        regime.check(cloud, runTime.timeName());
+        regime.check(cloud, solver->soundSpeed(), runTime.timeName());
 
         // Staged: the time directory appears complete or not at all
         safeTimeWrite::write(runTime, [&]{ runTime.write(); });
@@ -162,6 +165,7 @@ int main(int argc, char *argv[])
             << 100*cloud.controlSeconds()/max(scalar(wallStart.elapsed()), SMALL)
             << " %)" << nl;
     }
+    solver->summary(Info);
     regime.summary();
     Info<< "WallTime = " << scalar(wallStart.elapsed()) << " s" << nl;
 

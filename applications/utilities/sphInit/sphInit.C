@@ -19,6 +19,7 @@ Usage
 #include "fvCFD.H"
 #include "Cloud.H"
 #include "sphParticle.H"
+#include "sphCloud.H"
 #include "sphKernel.H"
 #include "Random.H"
 #include "HashSet.H"
@@ -100,8 +101,7 @@ int main(int argc, char *argv[])
             << " as (h/dx)^d for no gain" << exit(FatalIOError);
     }
     const scalar h = hByDx*dx;
-    const scalar rho0 =
-        cloudDict.subDict("equationOfState").get<scalar>("rho0");
+    const scalar rho0 = sphCloud::restDensity(cloudDict);
 
     // 2D meshes: lattice in the plane, particles on the mid-plane
     const label nDim = mesh.nSolutionD();

@@ -8,9 +8,15 @@ Foam::regimeMonitor::regimeMonitor()
 {}
 
 
-void Foam::regimeMonitor::check(const sphCloud& cloud, const word& t)
+void Foam::regimeMonitor::check
+(
+    const sphCloud& cloud,
+    const scalar c0,
+    const word& t
+)
 {
-    const scalar mach = cloud.maxSpeed()/cloud.eos().c0();
+    // An incompressible solver (c0 = 0) has no Mach number to leave
+    const scalar mach = c0 > 0 ? cloud.maxSpeed()/c0 : 0;
     const scalar compression = cloud.maxDensityError();
     if (mach > machLimit && machTime_.empty())
     {
@@ -26,8 +32,12 @@ void Foam::regimeMonitor::check(const sphCloud& cloud, const word& t)
         compressionTime_ = t;
         WarningInFunction
             << "compression max(rho/rho0 - 1) = " << compression << " at t = "
-            << t << " is above " << compressionLimit << ": raise c0 in"
-            << " equationOfState (the compression goes as (U/c0)^2)" << endl;
+            << t << " is above " << compressionLimit << ": "
+            << (
+                   c0 > 0
+                 ? "raise c0 in equationOfState (the compression goes as (U/c0)^2)"
+                 : "lower the pressure solver's tolerance or the step (CFL)"
+               ) << endl;
     }
     maxMach_ = max(maxMach_, mach);
     maxCompression_ = max(maxCompression_, compression);

@@ -39,9 +39,10 @@ public:
 
     regimeMonitor();
 
-    //- Update the maxima with the cloud's state at time t; warn on the
-    //  first crossing of each limit
-    void check(const sphCloud& cloud, const word& t);
+    //- Update the maxima with the cloud's state at time t, Mach numbers
+    //  against sound speed c0 (0: none, an incompressible solver); warn
+    //  on the first crossing of each limit
+    void check(const sphCloud& cloud, const scalar c0, const word& t);
 
     scalar maxMach() const { return maxMach_; }
     scalar maxCompression() const { return maxCompression_; }

@@ -45,6 +45,9 @@ Foam::sphCloud::sphCloud
         )
     ),
     g_(g),
+    rho0_(restDensity(dict_)),
+    soundSpeed_(0),
+    fresh_(false),
     domain_(mesh.bounds()),
     pressureGradient_
     (
@@ -103,12 +106,10 @@ Foam::sphCloud::sphCloud
             )
         )
     );
-    eos_ = equationOfState::New(dict_.subDict("equationOfState"));
     viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
     for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
     boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
     smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
-    integrator_ = sphIntegrator::New(dict_.subDict("integrator"));
     control_ = controlModel::New(dict_, mesh.time().path()/mesh.time().constant()/"triSurface");
     const scalar restitution = dict_.getOrDefault<scalar>("wallRestitution", 0);
     if (!(restitution >= 0) || restitution > 1)
@@ -147,10 +148,10 @@ Foam::sphCloud::sphCloud
     const scalar dx =
         kernel_->latticeSpacing
         (
-            gAverage(state_.m), eos_->rho0(), gAverage(state_.h)
+            gAverage(state_.m), rho0_, gAverage(state_.h)
         );
     checkLengths(dx);
-    boundary_->initialise(state_, *W_, dx, eos_->rho0());
+    boundary_->initialise(state_, *W_, dx, rho0_);
 
     if (control_->active())
     {
@@ -175,33 +176,54 @@ Foam::sphCloud::sphCloud
             << (origins.size() ? " (origins read back)" : "") << endl;
     }
 
-    // Accelerations are part of the state: recompute only at a fresh start
-    // (a restart reads the ones written, so it continues bit for bit)
-    if (gSumMag(state_.a) == 0)
-    {
-        computeAccelerations();
-    }
-    else
-    {
-        // Neighbours and pair gradients for the first drift
-        updateNeighbours();
-        computeDensity();
-    }
+    // Accelerations are part of the state: the solver recomputes them only
+    // at a fresh start (a restart reads the ones written, so it continues
+    // bit for bit)
+    fresh_ = gSumMag(state_.a) == 0;
 
     Info<< "SPH cloud " << cloudName << ": " << state_.size()
         << " fluid particles, " << nBoundary() << " boundary particles, "
         << walls_->nTriangles() << " wall triangles, " << state_.nDim << "D"
         << nl << "    kernel " << kernel_->type()
-        << ", equationOfState " << eos_->type()
-        << " (c0 " << eos_->c0() << ")"
+        << ", rho0 " << rho0_
         << ", viscosity models " << viscosity_.size()
         << ", boundary " << boundary_->type()
-        << ", smoothingLength " << smoothingLength_->type()
-        << ", integrator " << integrator_->type() << nl << endl;
+        << ", smoothingLength " << smoothingLength_->type() << endl;
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::sphCloud::restDensity(const dictionary& dict)
+{
+    // One rest density for the fluid; an equation of state may repeat it
+    // (today's cases give it only there) but not contradict it
+    const dictionary* eos = dict.findDict("equationOfState");
+    const bool inEos = eos && eos->found("rho0");
+    if (!dict.found("rho0") && !inEos)
+    {
+        FatalIOErrorInFunction(dict)
+            << "rho0: the fluid's rest density [kg/m^3] is missing: give"
+            << " `rho0 1000;` in " << dict.name() << exit(FatalIOError);
+    }
+    const scalar rho0 =
+        dict.found("rho0") ? dict.get<scalar>("rho0") : eos->get<scalar>("rho0");
+    if (!(rho0 > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "rho0 " << rho0 << ": the rest density must be positive"
+            << exit(FatalIOError);
+    }
+    if (inEos && eos->get<scalar>("rho0") != rho0)
+    {
+        FatalIOErrorInFunction(*eos)
+            << "rho0 " << eos->get<scalar>("rho0") << " in equationOfState"
+            << " contradicts the fluid's rho0 " << rho0 << ": give it once"
+            << exit(FatalIOError);
+    }
+    return rho0;
+}
+
 
 void Foam::sphCloud::checkLengths(const scalar dx) const
 {
@@ -420,14 +442,19 @@ template
     Foam::sphCloud::pressureGradientForm P,
     bool Artificial,
     bool Laminar,
-    bool GradH
+    bool GradH,
+    bool Pressure
 >
-void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
+void Foam::sphCloud::addPairAccelerations
+(
+    const viscousCoeffs& v,
+    vectorField& a
+) const
 {
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
     const label n = s.size();
-    const scalar c0 = eos_->c0();
+    const scalar c0 = soundSpeed_;
 
     // Per-particle factors once rather than a division per pair; grad-h
     // divides p/rho^2 by Omega
@@ -458,14 +485,14 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
             {
                 const scalar r = mag(rij);
                 const scalar gj = r > VSMALL ? W.dWdr(r, s.h[j])/r : 0;
-                ai -= s.m[j]*(pOverRho2[i]*g + pOverRho2[j]*gj)*rij;
+                if (Pressure) ai -= s.m[j]*(pOverRho2[i]*g + pOverRho2[j]*gj)*rij;
                 g = 0.5*(g + gj);
             }
 
             // Factor of -m_j grad W_ij: pressure (monaghan conserves
             // momentum; mueller2003 is the seed's eq. 2.14 over rho_i)
             scalar f =
-                GradH ? 0
+                GradH || !Pressure ? 0
               : P == pressureGradientForm::monaghan
               ? pOverRho2[i] + pOverRho2[j]
               : 0.5*(s.p[i] + s.p[j])*invRho[i]*invRho[j];
@@ -489,25 +516,53 @@ void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
             }
             ai -= s.m[j]*f*g*rij;
         }
-        state_.a[i] += ai;
+        a[i] += ai;
     }
 }
 
 
-template<Foam::sphCloud::pressureGradientForm P, bool GradH>
-void Foam::sphCloud::addPairAccelerations(const viscousCoeffs& v)
+template<Foam::sphCloud::pressureGradientForm P, bool GradH, bool Pressure>
+void Foam::sphCloud::addPairAccelerations
+(
+    const viscousCoeffs& v,
+    vectorField& a
+) const
 {
     if (v.artificial())
     {
         v.laminar()
-      ? addPairAccelerations<P, true, true, GradH>(v)
-      : addPairAccelerations<P, true, false, GradH>(v);
+      ? addPairAccelerations<P, true, true, GradH, Pressure>(v, a)
+      : addPairAccelerations<P, true, false, GradH, Pressure>(v, a);
+    }
+    else if (v.laminar())
+    {
+        addPairAccelerations<P, false, true, GradH, Pressure>(v, a);
+    }
+    else if (Pressure)
+    {
+        addPairAccelerations<P, false, false, GradH, Pressure>(v, a);
+    }
+}
+
+
+template<bool Pressure>
+void Foam::sphCloud::addPairAccelerations
+(
+    const viscousCoeffs& v,
+    vectorField& a
+) const
+{
+    if (smoothingLength_->conservative())
+    {
+        addPairAccelerations<pressureGradientForm::monaghan, true, Pressure>(v, a);
+    }
+    else if (pressureGradient_ == pressureGradientForm::monaghan)
+    {
+        addPairAccelerations<pressureGradientForm::monaghan, false, Pressure>(v, a);
     }
     else
     {
-        v.laminar()
-      ? addPairAccelerations<P, false, true, GradH>(v)
-      : addPairAccelerations<P, false, false, GradH>(v);
+        addPairAccelerations<pressureGradientForm::mueller2003, false, Pressure>(v, a);
     }
 }
 
@@ -549,7 +604,15 @@ void Foam::sphCloud::resetState()
 }
 
 
-void Foam::sphCloud::computeAccelerations()
+void Foam::sphCloud::resume()
+{
+    // Neighbours and pair gradients for the first drift
+    updateNeighbours();
+    computeDensity();
+}
+
+
+void Foam::sphCloud::prepareAccelerations()
 {
     if (control_->active())
     {
@@ -565,28 +628,48 @@ void Foam::sphCloud::computeAccelerations()
         // The density weight of the control lengths, on the current lists
         timedControl([&]{ control_->adaptLengths(state_, *W_, grid_); });
     }
-    eos_->correct(state_.rho, state_.p);
+}
+
+
+void Foam::sphCloud::correctWalls(const equationOfState* eos, const vector& g)
+{
     if (boundary_->active())
     {
-        boundary_->correct(state_, *W_, *eos_, g_);
+        boundary_->correct(state_, *W_, eos, g);
     }
+}
 
-    state_.a = g_;
-    if (smoothingLength_->conservative())
+
+void Foam::sphCloud::pressureAccelerations(vectorField& a) const
+{
+    a.setSize(state_.size());
+    a = Zero;
+    addPairAccelerations<true>(viscousCoeffs(), a);
+    if (boundary_->active())
     {
-        addPairAccelerations<pressureGradientForm::monaghan, true>(viscous_);
+        boundary_->addAcceleration(state_, *W_, a);
     }
-    else if (pressureGradient_ == pressureGradientForm::monaghan)
+    if (state_.emptyDir >= 0)
     {
-        addPairAccelerations<pressureGradientForm::monaghan, false>(viscous_);
+        a.replace(state_.emptyDir, 0);
+    }
+}
+
+
+void Foam::sphCloud::accelerations(const bool pressure)
+{
+    state_.a = g_;
+    if (pressure)
+    {
+        addPairAccelerations<true>(viscous_, state_.a);
+        if (boundary_->active())
+        {
+            boundary_->addAcceleration(state_, *W_, state_.a);
+        }
     }
     else
     {
-        addPairAccelerations<pressureGradientForm::mueller2003, false>(viscous_);
-    }
-    if (boundary_->active())
-    {
-        boundary_->addAcceleration(state_, *W_, state_.a);
+        addPairAccelerations<false>(viscous_, state_.a);
     }
     if
     (
@@ -594,7 +677,7 @@ void Foam::sphCloud::computeAccelerations()
      && control_->form() == controlModel::interpretation::force
     )
     {
-        timedControl([&]{ control_->addAccelerations(state_, *W_, grid_, eos_->rho0()); });
+        timedControl([&]{ control_->addAccelerations(state_, *W_, grid_, rho0_); });
     }
     if (control_->active())
     {
@@ -608,12 +691,6 @@ void Foam::sphCloud::computeAccelerations()
 }
 
 
-Foam::scalar Foam::sphCloud::maxDeltaT() const
-{
-    return integrator_->maxDeltaT(state_, eos_->c0(), viscous_.nu);
-}
-
-
 void Foam::sphCloud::kick(const scalar dt)
 {
     const label n = state_.size();
@@ -622,11 +699,11 @@ void Foam::sphCloud::kick(const scalar dt)
 }
 
 
-void Foam::sphCloud::integrateDensity(const scalar dt)
+void Foam::sphCloud::densityRate(scalarField& drhodt) const
 {
     const sphFluidState& s = state_;
     const label n = s.size();
-    scalarField drhodt(n, Zero);
+    drhodt.setSize(n);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
@@ -642,6 +719,14 @@ void Foam::sphCloud::integrateDensity(const scalar dt)
     {
         boundary_->addDensityRate(state_, *W_, drhodt);
     }
+}
+
+
+void Foam::sphCloud::integrateDensity(const scalar dt)
+{
+    const label n = state_.size();
+    scalarField drhodt;
+    densityRate(drhodt);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i) state_.rho[i] += dt*drhodt[i];
 }
@@ -668,17 +753,15 @@ void Foam::sphCloud::drift(const scalar dt)
 }
 
 
-void Foam::sphCloud::evolve(const scalar dt)
+void Foam::sphCloud::finishStep(const scalar dt)
 {
-    integrator_->step(*this, dt);
-
     if
     (
         control_->active()
      && control_->form() == controlModel::interpretation::velocity
     )
     {
-        // The step's last computeAccelerations moved the control to t
+        // The step's last prepareAccelerations moved the control to t
         timedControl([&]{ control_->constrainVelocities(state_, *W_, grid_); });
         if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }
@@ -697,7 +780,7 @@ void Foam::sphCloud::evolve(const scalar dt)
 
 Foam::scalar Foam::sphCloud::maxDensityError() const
 {
-    const scalar rho0 = eos_->rho0();
+    const scalar rho0 = rho0_;
     // Compression only: a summation density is deficient at a free surface
     // by construction, which says nothing about the solver's accuracy
     scalar e = 0;

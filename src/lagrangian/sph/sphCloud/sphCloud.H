@@ -3,21 +3,27 @@ Class
     Foam::sphCloud
 
 Description
-    A cloud of SPH fluid particles (weakly compressible SPH, seed ch. 2.2).
-    It owns its submodels, each chosen by `type` in a sub-dictionary of
-    constant/<cloudName>Properties: kernel, equationOfState, viscosity,
-    boundary, smoothingLength, integrator. The particles of the cloud are
-    the read/write form; the SPH loops run on sphFluidState's arrays.
+    A cloud of SPH fluid particles (seed ch. 2.2) of rest density `rho0`
+    (a keyword of the fluid; cases that give it only in equationOfState
+    still run). It owns its submodels, each chosen by `type` in a
+    sub-dictionary of constant/<cloudName>Properties: kernel, viscosity,
+    boundary, smoothingLength, control. The particles of the cloud are the
+    read/write form; the SPH loops run on sphFluidState's arrays. The
+    pressure solver (pressureSolver.H: wcsph, dfsph) owns the order of a
+    step and composes the passes below; the cloud does not know it.
 
     A 2D mesh (one cell thick with empty patches) gives a 2D run: 2D kernel
     normalisation and particles held on the mid-plane.
 
-    One step (computeAccelerations): sort the particles by grid cell,
-    find neighbours, update h, sum density (fluid + boundary), pressure
-    from the equation of state, then pressure, viscous, boundary and body
-    accelerations, and control (`control { type ..; }`, controlModel.H:
-    forces here, or a velocity constraint after the step). With `density continuity;` the density is a state
-    integrated with the positions in the drift instead (leapfrog on (x, rho)).
+    The passes: prepareAccelerations (control moved, particles sorted by
+    grid cell, neighbours, h, density summed over fluid and boundary),
+    then accelerations (body, viscous, control forces and, once the
+    solver has set the pressure, pressure and wall terms in the same pair
+    pass) or pressureAccelerations alone (an implicit solver's
+    iterations); kick, drift; finishStep (control's velocity constraint,
+    damping, storing the particles at write times). With `density
+    continuity;` the density is a state integrated with the positions in
+    the drift instead (leapfrog on (x, rho)).
     An optional `damping` dictionary settles a scene at rest first.
     `kernelSymmetrisation meanLength|meanKernel;` chooses how pairs with
     different h are symmetrised (sphKernelTable.H; default meanLength);
@@ -45,7 +51,6 @@ SourceFiles
 #include "viscosityModel.H"
 #include "boundaryModel.H"
 #include "smoothingLengthModel.H"
-#include "sphIntegrator.H"
 #include "controlModel.H"
 #include "clockValue.H"
 #include "wallReflection.H"
@@ -76,20 +81,27 @@ private:
     IOdictionary dict_;
     const vector g_;
 
+    //- The fluid's rest density
+    const scalar rho0_;
+
+    //- Sound speed of the artificial viscosity (the solver's: c0 for WCSPH)
+    scalar soundSpeed_;
+
+    //- No accelerations were read: a fresh start, not a restart
+    bool fresh_;
+
     sphFluidState state_;
     boundBox domain_;
     cellGrid grid_;
 
     autoPtr<sphKernel> kernel_;
     autoPtr<sphKernelTable> W_;
-    autoPtr<equationOfState> eos_;
     PtrList<viscosityModel> viscosity_;
 
     //- The selected viscosity models' summed coefficients (constant)
     viscousCoeffs viscous_;
     autoPtr<boundaryModel> boundary_;
     autoPtr<smoothingLengthModel> smoothingLength_;
-    autoPtr<sphIntegrator> integrator_;
     autoPtr<controlModel> control_;
     autoPtr<wallReflection> walls_;
 
@@ -188,14 +200,23 @@ private:
         label findCell(const point& p) const;
 
         //- Pressure and every viscosity model in one pass over the fluid
-        //  pairs; compile-time switches keep unselected terms out of it.
-        //  GradH: the conservative variable-h pressure force (gradH.H)
-        template<pressureGradientForm P, bool Artificial, bool Laminar, bool GradH>
-        void addPairAccelerations(const viscousCoeffs& v);
+        //  pairs, added to a; compile-time switches keep unselected terms
+        //  out of it. GradH: the conservative variable-h pressure force
+        //  (gradH.H); Pressure false: the non-pressure terms only
+        template
+        <
+            pressureGradientForm P, bool Artificial, bool Laminar, bool GradH,
+            bool Pressure
+        >
+        void addPairAccelerations(const viscousCoeffs& v, vectorField& a) const;
 
         //- The instantiation for the selected models
-        template<pressureGradientForm P, bool GradH>
-        void addPairAccelerations(const viscousCoeffs& v);
+        template<pressureGradientForm P, bool GradH, bool Pressure>
+        void addPairAccelerations(const viscousCoeffs& v, vectorField& a) const;
+
+        //- ... for the selected pressure form
+        template<bool Pressure>
+        void addPairAccelerations(const viscousCoeffs& v, vectorField& a) const;
 
 public:
 
@@ -210,13 +231,29 @@ public:
     void operator=(const sphCloud&) = delete;
 
 
+    //- The fluid's rho0 in a cloud's properties, or equationOfState's
+    //  where only it gives one; FatalIOError when missing, not positive,
+    //  or contradicted (sphInit seeds with it too)
+    static scalar restDensity(const dictionary& dict);
+
+
     // Access
 
         const sphFluidState& state() const { return state_; }
+        //- The state, for the pressure solver's own fields (p, U)
+        sphFluidState& fluid() { return state_; }
         const sphKernel& kernel() const { return *kernel_; }
         const sphKernelTable& kernelTable() const { return *W_; }
-        const equationOfState& eos() const { return *eos_; }
         const IOdictionary& dict() const { return dict_; }
+        const fvMesh& mesh() const { return mesh_; }
+        scalar rho0() const { return rho0_; }
+        const vector& g() const { return g_; }
+        const viscousCoeffs& viscous() const { return viscous_; }
+        const boundaryModel& boundary() const { return *boundary_; }
+        densityForm density() const { return density_; }
+        pressureGradientForm pressureGradient() const { return pressureGradient_; }
+        const smoothingLengthModel& smoothingLength() const { return *smoothingLength_; }
+        bool freshStart() const { return fresh_; }
         const controlModel& control() const { return *control_; }
         label nDim() const { return state_.nDim; }
         label nLost() const { return nLost_; }
@@ -224,13 +261,37 @@ public:
         scalar controlSeconds() const { return controlSeconds_; }
 
 
-    // Evolution
+    // The passes of a step (the pressure solver orders them)
 
-        //- Largest stable time step for the current state
-        scalar maxDeltaT() const;
+        //- The artificial viscosity's sound speed (0: none given)
+        void setSoundSpeed(const scalar c) { soundSpeed_ = c; }
 
-        //- Advance one step of dt; stores the particles at write times
-        void evolve(const scalar dt);
+        //- A restart: neighbour lists and pair gradients at the state read
+        void resume();
+
+        //- Control moved to the current time, then neighbours, h and
+        //  density at the current positions
+        void prepareAccelerations();
+
+        //- The wall particles' state from the fluid pressure (adami2012's
+        //  extrapolation with body force g; wall density from eos, or
+        //  rho0 without one)
+        void correctWalls(const equationOfState* eos, const vector& g);
+
+        //- a = g + viscous + control forces (+ pressure and wall pressure
+        //  from the current p, when pressure)
+        void accelerations(const bool pressure);
+
+        //- a = the pressure and wall-pressure accelerations alone
+        void pressureAccelerations(vectorField& a) const;
+
+        //- The continuity equation's rate, sum_j m_j v_ij . grad W_ij
+        //  (+ walls), on the current lists and pair gradients
+        void densityRate(scalarField& drhodt) const;
+
+        //- The end of a step: control's velocity constraint, damping, the
+        //  particles stored at write times
+        void finishStep(const scalar dt);
 
         //- Velocity update v += dt a
         void kick(const scalar dt);
@@ -247,8 +308,6 @@ public:
         //  then each start from the same state
         void resetState();
 
-        //- Neighbours, h, density, pressure and accelerations
-        void computeAccelerations();
 
 
     // Diagnostics

@@ -72,7 +72,7 @@ void Foam::boundaryModels::adami2012::correct
 (
     sphFluidState& s,
     const sphKernelTable& W,
-    const equationOfState& eos,
+    const equationOfState* eos,
     const vector& g
 ) const
 {
@@ -93,7 +93,7 @@ void Foam::boundaryModels::adami2012::correct
         }
         // Clamped like the fluid: a wall never pulls on the fluid
         s.pb[b] = sumW > 0 ? max((sumP + (g & sumRhoR))/sumW, scalar(0)) : 0;
-        s.rhob[b] = eos.density(s.pb[b]);
+        if (eos) s.rhob[b] = eos->density(s.pb[b]);
     }
 }
 

@@ -58,7 +58,7 @@ public:
     (
         sphFluidState& s,
         const sphKernelTable& W,
-        const equationOfState& eos,
+        const equationOfState* eos,
         const vector& g
     ) const;
 

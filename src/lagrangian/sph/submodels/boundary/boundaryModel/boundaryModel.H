@@ -66,12 +66,13 @@ public:
     ) = 0;
 
     //- Update the boundary particles' own state once the fluid pressure
-    //  is known (e.g. pressure extrapolation); nothing by default
+    //  is known (e.g. pressure extrapolation with body force g; density
+    //  from eos, or rest density without one); nothing by default
     virtual void correct
     (
         sphFluidState& s,
         const sphKernelTable& W,
-        const equationOfState& eos,
+        const equationOfState* eos,
         const vector& g
     ) const
     {}

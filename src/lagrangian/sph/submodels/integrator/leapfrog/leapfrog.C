@@ -1,5 +1,4 @@
 #include "leapfrog.H"
-#include "sphCloud.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -12,10 +11,10 @@ namespace sphIntegrators
 }
 
 
-void Foam::sphIntegrators::leapfrog::step(sphCloud& cloud, const scalar dt) const
+void Foam::sphIntegrators::leapfrog::step(sphStepper& stepper, const scalar dt) const
 {
-    cloud.kick(0.5*dt);
-    cloud.drift(dt);
-    cloud.computeAccelerations();
-    cloud.kick(0.5*dt);
+    stepper.kick(0.5*dt);
+    stepper.drift(dt);
+    stepper.accelerations();
+    stepper.kick(0.5*dt);
 }

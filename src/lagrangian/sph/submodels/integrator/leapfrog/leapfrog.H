@@ -33,7 +33,7 @@ public:
 
     explicit leapfrog(const dictionary& dict) : sphIntegrator(dict) {}
 
-    virtual void step(sphCloud& cloud, const scalar dt) const;
+    virtual void step(sphStepper& stepper, const scalar dt) const;
 };
 
 } // End namespace sphIntegrators

@@ -3,11 +3,11 @@ Class
     Foam::sphIntegrator
 
 Description
-    Base class of the time integrators, selected by
+    Base class of the weakly compressible solver's time integrators,
+    selected by
     `integrator { type <name>; CFL 0.4; forceFactor 0.25; viscousFactor 0.125; }`.
-    It also owns the adaptive time step: the smallest of the acoustic CFL
-    limit CFL h/(c0 + |v|max), the force limit forceFactor sqrt(h/|a|max)
-    and the viscous limit viscousFactor h^2/nu (Monaghan 1992; Morris 1997).
+    It drives a sphStepper (kick, drift, accelerations) and carries the
+    step limits (stepLimits.H: acoustic CFL, force and viscous limits).
 
 SourceFiles
     sphIntegrator.C
@@ -20,24 +20,17 @@ SourceFiles
 #include "dictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
-#include "sphFluidState.H"
+#include "sphStepper.H"
+#include "stepLimits.H"
 
 namespace Foam
 {
 
-class sphCloud;
-
 class sphIntegrator
 {
-    const scalar CFL_;
-    const scalar forceFactor_;
-    const scalar viscousFactor_;
+    const stepLimits limits_;
 
 public:
-
-    //- The largest CFL at which every smoothing-length model stayed
-    //  bounded in the stability study (README): above it, a warning
-    static constexpr scalar stableCFL = 1.6;
 
     TypeName("sphIntegrator");
 
@@ -50,22 +43,16 @@ public:
         (dict)
     );
 
-    explicit sphIntegrator(const dictionary& dict);
+    explicit sphIntegrator(const dictionary& dict) : limits_(dict) {}
 
     static autoPtr<sphIntegrator> New(const dictionary& dict);
 
     virtual ~sphIntegrator() = default;
 
-    //- Advance the cloud by dt
-    virtual void step(sphCloud& cloud, const scalar dt) const = 0;
+    //- Advance by dt
+    virtual void step(sphStepper& stepper, const scalar dt) const = 0;
 
-    //- Largest stable step for the current state
-    scalar maxDeltaT
-    (
-        const sphFluidState& s,
-        const scalar c0,
-        const scalar nu
-    ) const;
+    const stepLimits& limits() const { return limits_; }
 };
 
 } // End namespace Foam

@@ -1,0 +1,95 @@
+#include "wcsph.H"
+#include "sphCloud.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace pressureSolvers
+{
+    defineTypeNameAndDebug(wcsph, 0);
+    addToRunTimeSelectionTable(pressureSolver, wcsph, dictionary);
+}
+}
+
+
+namespace
+{
+    // The equation of state's dictionary with the fluid's rest density
+    Foam::dictionary eosDict(const Foam::sphCloud& cloud)
+    {
+        Foam::dictionary d(cloud.dict().subDict("equationOfState"));
+        d.set("rho0", cloud.rho0());
+        return d;
+    }
+}
+
+
+Foam::pressureSolvers::wcsph::wcsph(const dictionary& dict, sphCloud& cloud)
+:
+    pressureSolver(dict, cloud),
+    eos_(equationOfState::New(eosDict(cloud))),
+    integrator_(sphIntegrator::New(cloud.dict().subDict("integrator")))
+{
+    cloud.setSoundSpeed(eos_->c0());
+}
+
+
+void Foam::pressureSolvers::wcsph::start()
+{
+    if (cloud_.freshStart())
+    {
+        accelerations();
+    }
+    else
+    {
+        cloud_.resume();
+    }
+}
+
+
+Foam::scalar Foam::pressureSolvers::wcsph::maxDeltaT() const
+{
+    return
+        integrator_->limits().maxDeltaT
+        (
+            cloud_.state(), eos_->c0(), cloud_.viscous().nu
+        );
+}
+
+
+void Foam::pressureSolvers::wcsph::step(const scalar dt)
+{
+    integrator_->step(*this, dt);
+    cloud_.finishStep(dt);
+}
+
+
+void Foam::pressureSolvers::wcsph::describe(Ostream& os) const
+{
+    os  << "    pressureSolver wcsph: equationOfState " << eos_->type()
+        << " (c0 " << eos_->c0() << "), density "
+        << sphCloud::densityNames[cloud_.density()]
+        << ", integrator " << integrator_->type() << endl;
+}
+
+
+void Foam::pressureSolvers::wcsph::kick(const scalar dt)
+{
+    cloud_.kick(dt);
+}
+
+
+void Foam::pressureSolvers::wcsph::drift(const scalar dt)
+{
+    cloud_.drift(dt);
+}
+
+
+void Foam::pressureSolvers::wcsph::accelerations()
+{
+    cloud_.prepareAccelerations();
+    sphFluidState& s = cloud_.fluid();
+    eos_->correct(s.rho, s.p);
+    cloud_.correctWalls(eos_.get(), cloud_.g());
+    cloud_.accelerations(true);
+}

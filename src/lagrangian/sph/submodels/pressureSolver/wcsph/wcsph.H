@@ -1,0 +1,66 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::pressureSolvers::wcsph
+
+Description
+    Weakly compressible SPH, the default (`pressureSolver { type wcsph; }`
+    or no entry): the pressure follows from the density through the
+    equation of state (`equationOfState { type tait|linear; c0 ..; }`, the
+    fluid's rho0), the density is summed or integrated (`density
+    summation|continuity`), and the integrator (`integrator { type
+    leapfrog; CFL ..; }`) steps with the acoustic CFL h/(c0 + |v|max).
+    One evaluation of the accelerations per step: neighbours, h, density,
+    p(rho), the walls' pressure, then pressure, viscous, wall and control
+    accelerations in one pass over the pairs.
+
+    The same operations in the same order as before the solver family, so
+    every case runs as it did, bit for bit (tests/cases/wcsphBitForBit).
+
+SourceFiles
+    wcsph.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pressureSolvers_wcsph_H
+#define pressureSolvers_wcsph_H
+
+#include "pressureSolver.H"
+#include "sphStepper.H"
+#include "sphIntegrator.H"
+#include "equationOfState.H"
+
+namespace Foam
+{
+namespace pressureSolvers
+{
+
+class wcsph
+:
+    public pressureSolver,
+    public sphStepper
+{
+    autoPtr<equationOfState> eos_;
+    autoPtr<sphIntegrator> integrator_;
+
+public:
+
+    TypeName("wcsph");
+
+    wcsph(const dictionary& dict, sphCloud& cloud);
+
+    virtual void start();
+    virtual scalar maxDeltaT() const;
+    virtual void step(const scalar dt);
+    virtual scalar soundSpeed() const { return eos_->c0(); }
+    virtual void describe(Ostream& os) const;
+
+    // sphStepper
+    virtual void kick(const scalar dt);
+    virtual void drift(const scalar dt);
+    virtual void accelerations();
+};
+
+} // End namespace pressureSolvers
+} // End namespace Foam
+
+#endif
