@@ -640,22 +640,6 @@ void Foam::sphCloud::correctWalls(const equationOfState* eos, const vector& g)
 }
 
 
-void Foam::sphCloud::pressureAccelerations(vectorField& a) const
-{
-    a.setSize(state_.size());
-    a = Zero;
-    addPairAccelerations<true>(viscousCoeffs(), a);
-    if (boundary_->active())
-    {
-        boundary_->addAcceleration(state_, *W_, a);
-    }
-    if (state_.emptyDir >= 0)
-    {
-        a.replace(state_.emptyDir, 0);
-    }
-}
-
-
 void Foam::sphCloud::accelerations(const bool pressure)
 {
     state_.a = g_;

@@ -19,8 +19,7 @@ Description
     grid cell, neighbours, h, density summed over fluid and boundary),
     then accelerations (body, viscous, control forces and, once the
     solver has set the pressure, pressure and wall terms in the same pair
-    pass) or pressureAccelerations alone (an implicit solver's
-    iterations); kick, drift; finishStep (control's velocity constraint,
+    pass); kick, drift; finishStep (control's velocity constraint,
     damping, storing the particles at write times). With `density
     continuity;` the density is a state integrated with the positions in
     the drift instead (leapfrog on (x, rho)).
@@ -281,9 +280,6 @@ public:
         //- a = g + viscous + control forces (+ pressure and wall pressure
         //  from the current p, when pressure)
         void accelerations(const bool pressure);
-
-        //- a = the pressure and wall-pressure accelerations alone
-        void pressureAccelerations(vectorField& a) const;
 
         //- The continuity equation's rate, sum_j m_j v_ij . grad W_ij
         //  (+ walls), on the current lists and pair gradients

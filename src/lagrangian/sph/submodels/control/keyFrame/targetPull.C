@@ -74,10 +74,10 @@ void Foam::targetPull::apply
     {
         const label k = s.id[i];
         const scalar phiOld = (1 - w)*phiA_[k] + w*phiB_[k];
-        if (frame0_[k] != n || mag(s.x[i] - x0_[k]) > max(0.5*mag(phiOld), 0.25*falloff_))
+        // Since the last refresh; a new pair of frames knows no sign yet
+        const scalar moved = frame0_[k] == n ? mag(s.x[i] - x0_[k]) : GREAT;
+        if (moved > max(0.5*mag(phiOld), 0.25*falloff_))
         {
-            const bool same = frame0_[k] == n;
-            const scalar moved = same ? mag(s.x[i] - x0_[k]) : GREAT;
             x0_[k] = s.x[i];
             phiA_[k] = distance(A, s.x[i], gradA_[k], phiA_[k], moved);
             if (blend)
