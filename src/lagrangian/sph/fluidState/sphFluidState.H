@@ -17,6 +17,7 @@ Description
 #include "scalarField.H"
 #include "labelList.H"
 #include "DynamicList.H"
+#include "HashTable.H"
 #include "neighbourList.H"
 
 namespace Foam
@@ -48,6 +49,11 @@ public:
 
         //- Grad-h factors Omega_i (conservative variable h; else empty)
         scalarField omega;
+
+        //- Per-particle fields a pressure solver carries from step to step
+        //  (an implicit solver's warm starts), by name: permuted with the
+        //  rest, written with the particles, read back on a restart
+        HashTable<scalarField> carried;
 
         //- Fluid neighbours (excluding self) and boundary neighbours: all
         //  pairs within listKappa h_ij, which exceeds the kernel's support
@@ -101,6 +107,10 @@ public:
         reorder(x); reorder(U); reorder(a); reorder(rho);
         reorder(p); reorder(h); reorder(m); reorder(id);
         if (omega.size() == order.size()) reorder(omega);
+        for (scalarField& f : carried)
+        {
+            if (f.size() == order.size()) reorder(f);
+        }
         xListed.clear();
         hListed.clear();
     }

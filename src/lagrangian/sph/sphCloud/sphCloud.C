@@ -675,6 +675,23 @@ void Foam::sphCloud::accelerations(const bool pressure)
 }
 
 
+void Foam::sphCloud::pressureAccelerations(vectorField& a) const
+{
+    a.setSize(state_.size());
+    a = Zero;
+    // No viscous coefficients: the pair pass sums the pressure term alone
+    addPairAccelerations<true>(viscousCoeffs(), a);
+    if (boundary_->active())
+    {
+        boundary_->addAcceleration(state_, *W_, a);
+    }
+    if (state_.emptyDir >= 0)
+    {
+        a.replace(state_.emptyDir, 0);
+    }
+}
+
+
 void Foam::sphCloud::kick(const scalar dt)
 {
     const label n = state_.size();

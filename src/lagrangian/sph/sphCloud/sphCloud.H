@@ -133,6 +133,10 @@ private:
     //- Wall seconds spent in the control model (its cost, printed)
     scalar controlSeconds_;
 
+    //- The state indices of the particles last stored (those in the mesh),
+    //  so carried fields are written for the same particles
+    labelList stored_;
+
     // Private member functions
 
         //- Run a control call, adding its wall time to controlSeconds_
@@ -281,6 +285,16 @@ public:
         //  from the current p, when pressure)
         void accelerations(const bool pressure);
 
+        //- a = the pressure and wall-pressure accelerations of the current
+        //  p alone (an implicit solver's iterations: p an increment)
+        void pressureAccelerations(vectorField& a) const;
+
+        //- The solver's per-particle field `name`, carried through
+        //  permutations and writes (state.carried); made on first use,
+        //  from lagrangian/<cloud>/<name> at the start time if there
+        //  (matched by origId), else zero
+        scalarField& carried(const word& name);
+
         //- The continuity equation's rate, sum_j m_j v_ij . grad W_ij
         //  (+ walls), on the current lists and pair gradients
         void densityRate(scalarField& drhodt) const;
@@ -322,6 +336,9 @@ public:
 
         //- Copy the arrays back into the cloud's particles (write times)
         void storeParticles();
+
+        //- Write the carried fields of the particles stored
+        void writeCarried() const;
 
         //- Write alpha.sph, U.sph and p.sph on the mesh if asked
         void writeEulerian() const;

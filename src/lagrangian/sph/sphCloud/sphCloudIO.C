@@ -4,6 +4,7 @@
 #include "treeDataCell.H"
 #include "tetIndices.H"
 #include "passiveParticleCloud.H"
+#include "Map.H"
 
 Foam::label Foam::sphCloud::findCell(const point& p) const
 {
@@ -55,7 +56,7 @@ void Foam::sphCloud::storeParticles()
         }
     }
 
-    DynamicList<label> lost;
+    DynamicList<label> lost, stored(n);
     forAll(s.x, i)
     {
         if (celli[i] < 0)
@@ -63,6 +64,7 @@ void Foam::sphCloud::storeParticles()
             lost.append(i);
             continue;
         }
+        stored.append(i);
         // A point in no tet of its cell (a warped cell): let OpenFOAM
         // track it there from the cell centre
         sphParticle* p =
@@ -78,6 +80,7 @@ void Foam::sphCloud::storeParticles()
         p->origId() = s.id[i];
         addParticle(p);
     }
+    stored_.transfer(stored);
     if (lost.size())
     {
         nLost_ += lost.size();
@@ -92,8 +95,51 @@ void Foam::sphCloud::storeParticles()
 void Foam::sphCloud::writeFields() const
 {
     Cloud<sphParticle>::writeFields();
+    writeCarried();
     writeEulerian();
     writeControl();
+}
+
+
+void Foam::sphCloud::writeCarried() const
+{
+    forAllConstIters(state_.carried, iter)
+    {
+        IOField<scalar>
+        (
+            fieldIOobject(iter.key(), IOobject::NO_READ),
+            scalarField(iter.val(), stored_)
+        ).write();
+    }
+}
+
+
+Foam::scalarField& Foam::sphCloud::carried(const word& name)
+{
+    auto iter = state_.carried.find(name);
+    if (iter.found()) return iter.val();
+
+    scalarField f(state_.size(), Zero);
+    IOobject io(fieldIOobject(name, IOobject::READ_IF_PRESENT));
+    if (io.typeHeaderOk<IOField<scalar>>(true))
+    {
+        // The file's order is the particles' as read; the state may have
+        // been sorted since: match by origId
+        const IOField<scalar> values(io);
+        const IOField<label> ids(fieldIOobject("origId", IOobject::MUST_READ));
+        if (values.size() != ids.size())
+        {
+            FatalErrorInFunction
+                << values.objectPath() << ": " << values.size()
+                << " values for " << ids.size() << " particles"
+                << exit(FatalError);
+        }
+        Map<scalar> byId(2*ids.size());
+        forAll(ids, k) byId.set(ids[k], values[k]);
+        forAll(f, i) f[i] = byId.lookup(state_.id[i], 0);
+    }
+    state_.carried.set(name, f);
+    return state_.carried.find(name).val();
 }
 
 
