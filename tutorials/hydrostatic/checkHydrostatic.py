@@ -2,7 +2,7 @@
 """Hydrostatic column: pressure against rho0 g (H - y), mass, kinetic energy.
 
 Usage: checkHydrostatic.py CASE [--max-p-error E] [--max-rms-error E]
-                               [--max-density-error E]
+                               [--max-density-error E] [--max-mean-density-error E]
 
 H is the free surface of the initial column (top particle + dx/2); p(y) is
 compared over the particles below the top two layers (where the summation
@@ -27,6 +27,7 @@ ap.add_argument('case')
 ap.add_argument('--max-p-error', type=float)
 ap.add_argument('--max-rms-error', type=float)
 ap.add_argument('--max-density-error', type=float)
+ap.add_argument('--max-mean-density-error', type=float)
 ap.add_argument('--rho0', type=float, default=1000)
 ap.add_argument('--g', type=float, default=9.81)
 args = ap.parse_args()
@@ -47,6 +48,7 @@ scale = args.rho0 * args.g * H
 pErr = np.abs(p - exact)[inner] / scale
 rmsErr = np.sqrt(np.mean(pErr**2))
 rhoErr = np.abs(rho / args.rho0 - 1)[inner].max()
+rhoMean = np.abs(rho / args.rho0 - 1)[inner].mean()
 edges = np.arange(0, H - 2 * dx + 1e-12, 2 * dx)
 bins = np.digitize(x[inner, 1], edges)
 dev = (p - exact)[inner] / scale
@@ -57,6 +59,7 @@ print(f'hydrostatic: t = {t:g} s, {len(x)} particles (initially {len(x0)}), H = 
 print(f'  p(y) profile error (bins of 2 dx)     = {profile.max():.4f}')
 print(f'  particle pressure error: RMS {rmsErr:.4f}, max {pErr.max():.4f}  (of rho0 g H)')
 print(f'  max |rho/rho0 - 1| (inner)           = {rhoErr:.5f}')
+print(f'  mean |rho/rho0 - 1| (inner)          = {rhoMean:.5f}')
 print(f'  mass: initial {m0.sum():.12g}, final {m.sum():.12g}, equal: {m0.sum() == m.sum()}')
 print(f'  kinetic energy at write times: ' + ' '.join(f'{k:.3g}' for k in ke))
 
@@ -82,6 +85,8 @@ if args.max_rms_error is not None and rmsErr > args.max_rms_error:
     fail.append(f'RMS pressure error {rmsErr:.4f} > {args.max_rms_error}')
 if args.max_density_error is not None and rhoErr > args.max_density_error:
     fail.append(f'density error {rhoErr:.5f} > {args.max_density_error}')
+if args.max_mean_density_error is not None and rhoMean > args.max_mean_density_error:
+    fail.append(f'mean density error {rhoMean:.5f} > {args.max_mean_density_error}')
 if fail:
     print('FAILED: ' + '; '.join(fail))
     sys.exit(1)
