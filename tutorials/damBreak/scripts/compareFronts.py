@@ -1,13 +1,16 @@
 #!/usr/bin/python3
 """Compare dam-break surge fronts with Martin & Moyce (1952): accuracy and cost.
 
-Usage: compareFronts.py RUN_DIR
+Usage: compareFronts.py RUN_DIR [README]
 
 Cases are RUN_DIR/<tank>/<code>-a<N> (tank = tank4a | tank16a, N = cells or
 particles per a), each with front.csv (from surgeFront.py) and a log.interFoam
 or log.sphFoam giving the wall-clock time.  Per tank it prints a table and
-writes results.csv, front.png (Z against T) and errorVsTime.png (RMS error
-against wall-clock time).
+writes results.csv, front.png (Z against T), errorVsTime.png (RMS error
+against wall-clock time) and compression.png (the SPH runs' largest
+compression max(rho/rho0 - 1) against time, from their logs).  Steps and an
+implicit solver's iterations per step come from the solver logs.  With
+README, it also writes that markdown file: the tables and the charts.
 
 Dimensionless: T = t sqrt(2g/a), Z = x_front/a.  Errors are RMS in Z at the
 experiment's T values:
@@ -71,6 +74,29 @@ def wall_time(case):
     return np.nan
 
 
+def solver_log(case):
+    """Steps, pressure iterations per step (NaN for WCSPH and interFoam) and
+    [(t, max compression)] from the case's solver log."""
+    steps, its, comp = np.nan, np.nan, []
+    for log in ('log.sphFoam', 'log.interFoam'):
+        path = os.path.join(case, log)
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            text = f.read()
+        if log == 'log.interFoam':
+            steps = len(re.findall(r'^Time = ', text, re.M))
+            continue
+        m = re.findall(r'^Steps = (\d+)', text, re.M)
+        steps = int(m[-1]) if m else np.nan
+        m = re.search(r'iterations per step ([\d.eE+-]+) \(density\) \+ ([\d.eE+-]+) \(divergence\)', text)
+        if m:
+            its = float(m.group(1)) + float(m.group(2))
+        comp = [(float(t), float(e)) for t, e in re.findall(
+            r'^Time = (\S+)\s.*max\(rho/rho0-1\) = (\S+)', text, re.M)]
+    return steps, its, comp
+
+
 def time_at(T, Z, z):
     """First time the curve Z(T) reaches z (linear between samples)."""
     k = np.argmax(Z >= z)
@@ -130,8 +156,10 @@ def analyse_tank(tank, cases, exp):
     for code, N, path in sorted(cases):
         T, Z = read_front(path)
         raw, aligned, shift = rms_errors(T, Z, eT, eZ, L - 0.1, tmax)
+        steps, its, comp = solver_log(path)
         rows.append(dict(tank=tank, code=code, N=N, wall_s=wall_time(path),
                          raw_rms=raw, aligned_rms=aligned, T_shift=shift,
+                         steps=steps, iterations=its, compression=comp,
                          T=T, Z=Z))
     ref = [r for r in rows if r['code'] == 'interFoam']
     ref = max(ref, key=lambda r: r['N']) if ref else None
@@ -143,7 +171,7 @@ def analyse_tank(tank, cases, exp):
 
 
 COLUMNS = ['tank', 'code', 'N', 'wall_s', 'raw_rms', 'aligned_rms',
-           'diff_finest_interFoam', 'T_shift']
+           'diff_finest_interFoam', 'T_shift', 'steps', 'iterations']
 
 
 def write_results(rows, path):
@@ -199,28 +227,79 @@ def plot_tank(rows, exp, tank, out_dir):
     fig.savefig(os.path.join(out_dir, 'errorVsTime.png'), dpi=120)
     plt.close(fig)
 
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for r in rows:
+        if r['compression']:
+            t, e = np.array(r['compression']).T
+            ax.plot(t, 100 * e, label=f"{r['code']} a/{r['N']}")
+    ax.set(xlabel='t [s]', ylabel=r'max($\rho/\rho_0$ - 1) [%]',
+           title=f'Largest compression, {tank}')
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.savefig(os.path.join(out_dir, 'compression.png'), dpi=120)
+    plt.close(fig)
+
+
+def write_readme(path, run_dir, tables):
+    """The tutorial's README: what ran, then per tank the table and charts."""
+    import shutil
+    images = os.path.join(os.path.dirname(os.path.abspath(path)), 'images')
+    os.makedirs(images, exist_ok=True)
+    lines = ['# Dam break: SPH (WCSPH, DFSPH) and interFoam against Martin & Moyce',
+             '',
+             'Written by `./Allrun` (scripts/compareFronts.py) from the cases it ran;',
+             'rerun it to regenerate. Dimensionless front Z = x/a against',
+             'T = t sqrt(2g/a); RMS errors in Z at the experiment\'s times (raw time',
+             'origin, aligned so that Z = 1.44 at T = 1.19, and against the finest',
+             'interFoam run). `sph` is WCSPH (the default solver), `dfsph` the same case',
+             'with `pressureSolver { type dfsph; }`. Wall seconds are the solver\'s own',
+             '(2 threads), writes included; iterations are both DFSPH solves per step.',
+             '']
+    for tank, rows in tables:
+        lines += [f'## {tank}', '',
+                  '| code | a/N | wall s | steps | iterations/step | raw RMS | aligned RMS | vs finest interFoam |',
+                  '|---|---|---|---|---|---|---|---|']
+        for r in rows:
+            its = f"{r['iterations']:.1f}" if np.isfinite(r['iterations']) else '-'
+            lines.append(f"| {r['code']} | {r['N']} | {r['wall_s']:.1f} | {r['steps']} | {its} | "
+                         f"{r['raw_rms']:.3f} | {r['aligned_rms']:.3f} | {r['diff_finest_interFoam']:.3f} |")
+        lines.append('')
+        for name, title in (('front', 'front'), ('errorVsTime', 'speed against accuracy'),
+                            ('compression', 'compression')):
+            shutil.copy(os.path.join(run_dir, tank, name + '.png'),
+                        os.path.join(images, f'{tank}-{name}.png'))
+            lines.append(f'![{title}](images/{tank}-{name}.png)')
+        lines.append('')
+    with open(path, 'w') as f:
+        f.write('\n'.join(lines))
+
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
     run_dir = sys.argv[1]
+    tables = []
     found = find_cases(run_dir)
     if not found:
         sys.exit(f'compareFronts: no cases RUN_DIR/{{tank4a,tank16a}}/<code>-a<N> '
                  f'with front.csv under {run_dir}')
     exp = read_experiment()
     print(f"{'tank':8} {'code':10} {'N':>4} {'wall s':>8} {'raw RMS':>8} "
-          f"{'aligned':>8} {'diff vs finest interFoam':>25}")
+          f"{'aligned':>8} {'diff vs finest interFoam':>25} {'steps':>6} {'its/step':>8}")
     for tank, cases in found.items():
         rows = analyse_tank(tank, cases, exp)
         for r in rows:
             print(f"{tank:8} {r['code']:10} {r['N']:4d} {r['wall_s']:8.1f} "
                   f"{r['raw_rms']:8.3f} {r['aligned_rms']:8.3f} "
-                  f"{r['diff_finest_interFoam']:25.3f}")
+                  f"{r['diff_finest_interFoam']:25.3f} {r['steps']:6} {r['iterations']:8.1f}")
         out_dir = os.path.join(run_dir, tank)
         write_results(rows, os.path.join(out_dir, 'results.csv'))
         plot_tank(rows, exp, tank, out_dir)
-        print(f'  -> {out_dir}/results.csv, front.png, errorVsTime.png')
+        tables.append((tank, rows))
+        print(f'  -> {out_dir}/results.csv, front.png, errorVsTime.png, compression.png')
+    if len(sys.argv) == 3:
+        write_readme(sys.argv[2], run_dir, tables)
+        print(f'  -> {sys.argv[2]}')
 
 
 if __name__ == '__main__':

@@ -159,8 +159,8 @@ Foam::label Foam::pressureSolvers::dfsph::solve
     // Projected Jacobi on p >= 0, e <= 0, p e = 0: where the fluid is
     // under pressure its error is signed, so a pressure that pushed too
     // hard relaxes; where it is not, only compression counts. Relaxed by
-    // half (as IISPH): at 1, the factor's diagonal alone lets the
-    // particle-scale (checkerboard) mode grow
+    // half (as IISPH): the factor is the diagonal alone, and at 0.7 the
+    // a/40 dam break already hit the iteration cap in 21 of 400 steps
     label it = 0;
     for (;; ++it)
     {
