@@ -245,15 +245,16 @@ def write_readme(path, run_dir, tables):
     import shutil
     images = os.path.join(os.path.dirname(os.path.abspath(path)), 'images')
     os.makedirs(images, exist_ok=True)
-    lines = ['# Dam break: SPH (WCSPH, DFSPH) and interFoam against Martin & Moyce',
+    lines = ['# Dam break: SPH (WCSPH, DFSPH, IISPH) and interFoam against Martin & Moyce',
              '',
              'Written by `./Allrun` (scripts/compareFronts.py) from the cases it ran;',
              'rerun it to regenerate. Dimensionless front Z = x/a against',
              'T = t sqrt(2g/a); RMS errors in Z at the experiment\'s times (raw time',
              'origin, aligned so that Z = 1.44 at T = 1.19, and against the finest',
-             'interFoam run). `sph` is WCSPH (the default solver), `dfsph` the same case',
-             'with `pressureSolver { type dfsph; }`. Wall seconds are the solver\'s own',
-             '(2 threads), writes included; iterations are both DFSPH solves per step.',
+             'interFoam run). `sph` is WCSPH (the default solver), `dfsph` and `iisph`',
+             'the same case with `pressureSolver { type dfsph; }` or `iisph`. Wall seconds',
+             'are the solver\'s own (2 threads), writes included; iterations per step are',
+             'the pressure solves\' (DFSPH: density and divergence together).',
              '']
     for tank, rows in tables:
         lines += [f'## {tank}', '',

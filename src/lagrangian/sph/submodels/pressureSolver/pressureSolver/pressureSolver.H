@@ -4,7 +4,7 @@ Class
 
 Description
     Base class of the pressure solvers, selected by
-    `pressureSolver { type wcsph|dfsph; ... }` in constant/<cloud>Properties
+    `pressureSolver { type wcsph|dfsph|iisph; ... }` in constant/<cloud>Properties
     (no entry: wcsph, today's weakly compressible method). A solver owns
     the order of a step and its time-step limit; the cloud (sphCloud)
     keeps the state, neighbours, walls and the other families and offers

@@ -1,0 +1,279 @@
+#include "implicitSolver.H"
+#include "sphCloud.H"
+
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::implicitSolver::implicitSolver
+(
+    const word& name,
+    const bool divergenceSolve,
+    const dictionary& dict,
+    sphCloud& cloud
+)
+:
+    pressureSolver(dict, cloud),
+    name_(name),
+    divergenceSolve_(divergenceSolve),
+    limits_(dict),
+    tolerance_(dict.getOrDefault<scalar>("tolerance", 5e-4)),
+    divergenceTolerance_(dict.getOrDefault<scalar>("divergenceTolerance", 1e-3)),
+    maxIterations_(dict.getOrDefault<label>("maxIterations", 100)),
+    nSteps_(0),
+    densityIterations_(0),
+    divergenceIterations_(0),
+    maxIterationsUsed_(0),
+    lastDensityError_(0),
+    sumDensityError_(0),
+    maxDensityError_(0),
+    capped_(0)
+{
+    if (!(tolerance_ > 0) || !(divergenceTolerance_ > 0) || maxIterations_ < 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "tolerance " << tolerance_ << " and divergenceTolerance "
+            << divergenceTolerance_ << " must be positive (defaults 5e-4,"
+            << " 1e-3: mean compression, mean dt Drho/Dt over rho0) and"
+            << " maxIterations " << maxIterations_ << " at least 2"
+            << " (default 100)" << exit(FatalIOError);
+    }
+    const dictionary& cd = cloud.dict();
+    if (cloud.density() != sphCloud::densityForm::summation)
+    {
+        FatalIOErrorInFunction(cd)
+            << "density " << sphCloud::densityNames[cloud.density()]
+            << ": pressureSolver " << name << " solves for the summation density"
+            << " (valid: summation)" << exit(FatalIOError);
+    }
+    if (cloud.pressureGradient() != sphCloud::pressureGradientForm::monaghan)
+    {
+        FatalIOErrorInFunction(cd)
+            << "pressureGradient "
+            << sphCloud::pressureGradientNames[cloud.pressureGradient()]
+            << ": pressureSolver " << name << "'s diagonal is that of the symmetric"
+            << " (monaghan) form (valid: monaghan)" << exit(FatalIOError);
+    }
+    if (cloud.smoothingLength().conservative())
+    {
+        FatalIOErrorInFunction(cd.subDict("smoothingLength"))
+            << "type " << cloud.smoothingLength().type()
+            << ": pressureSolver " << name << " does not carry grad-h's Omega"
+            << " terms into its diagonal (valid with " << name << ": fixed, adaptiveDensity,"
+            << " contour, contourDensity)" << exit(FatalIOError);
+    }
+    if (dict.found("c0"))
+    {
+        cloud.setSoundSpeed(dict.get<scalar>("c0"));
+    }
+    else if (cloud.viscous().artificial())
+    {
+        FatalIOErrorInFunction(dict)
+            << "c0: artificial viscosity's alpha c0 mu term needs a sound"
+            << " speed, which " << name << " does not have: give c0 here (a WCSPH"
+            << " run's c0 gives it the same dissipation) or use laminar"
+            << " viscosity" << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::implicitSolver::computeFactor()
+{
+    const sphFluidState& s = cloud_.state();
+    const sphKernelTable& W = cloud_.kernelTable();
+    const bool walls = cloud_.boundary().active();
+    const label n = s.size();
+    alpha_.setSize(n);
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (label i = 0; i < n; ++i)
+    {
+        vector sumGrad(Zero);
+        scalar sumSq = 0;
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const label j = s.fluidNbr[k];
+            const vector g = s.m[j]*s.gradW[k]*(s.x[i] - s.x[j]);
+            sumGrad += g;
+            sumSq += magSqr(g);
+        }
+        if (walls)
+        {
+            // Walls rest: they enter the particle's own velocity change only
+            boundaryModel::forWallPairs
+            (
+                s, i,
+                [&](label b, const vector& rib, scalar r, scalar hi, scalar hb)
+                {
+                    if (r > VSMALL) sumGrad += s.mb[b]*W.dWdr(r, hi, hb)/r*rib;
+                }
+            );
+        }
+        const scalar denom = magSqr(sumGrad) + sumSq;
+        alpha_[i] = denom > VSMALL ? sqr(s.rho[i])/denom : 0;
+    }
+}
+
+
+void Foam::implicitSolver::applyPressure
+(
+    const scalarField& dp,
+    const scalar dt
+)
+{
+    sphFluidState& s = cloud_.fluid();
+    s.p = dp;
+    cloud_.correctWalls(nullptr, Zero);
+    cloud_.pressureAccelerations(ap_);
+    const label n = s.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i) s.U[i] += dt*ap_[i];
+}
+
+
+template<class Error>
+Foam::label Foam::implicitSolver::solve
+(
+    const scalar dt,
+    const scalar tolerance,
+    const label minIterations,
+    const Error& error,
+    scalarField& p,
+    scalar& finalError
+)
+{
+    const label n = cloud_.state().size();
+    const scalar invDt2 = 1/(dt*dt);
+    const scalar rho0 = cloud_.rho0();
+    dp_.setSize(n);
+
+    // Warm start: half the last step's pressure. Measured on the
+    // hydrostatic column: all of it leaves the column bouncing (KE
+    // 0.005-0.02 J, profile 30 % off at tolerance 5e-4), half settles it
+    // (1e-5 J, 1.3 %): the solve then rebuilds the field every step
+    p *= 0.5;
+    if (gMax(p) > 0) applyPressure(p, dt);
+
+    // Projected Jacobi on p >= 0, e <= 0, p e = 0: where the fluid is
+    // under pressure its error is signed, so a pressure that pushed too
+    // hard relaxes; where it is not, only compression counts. Relaxed by
+    // half (as IISPH): the factor is the diagonal alone, and at 0.7 the
+    // a/40 dam break already hit the iteration cap in 21 of 400 steps
+    label it = 0;
+    for (;; ++it)
+    {
+        cloud_.densityRate(drhodt_);
+        scalar sumE = 0;
+        #pragma omp parallel for schedule(static) reduction(+:sumE)
+        for (label i = 0; i < n; ++i)
+        {
+            const scalar e = error(i, drhodt_[i]);
+            const scalar pNew = max(p[i] + 0.5*e*alpha_[i]*invDt2, scalar(0));
+            dp_[i] = pNew - p[i];
+            sumE += p[i] > 0 ? mag(e) : max(e, scalar(0));
+        }
+        finalError = sumE/max(n, 1)/rho0;
+        if ((finalError <= tolerance && it >= minIterations) || it >= maxIterations_)
+        {
+            break;
+        }
+        p += dp_;
+        applyPressure(dp_, dt);
+    }
+    if (it >= maxIterations_) ++capped_;
+    maxIterationsUsed_ = max(maxIterationsUsed_, it);
+    return it;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::implicitSolver::start()
+{
+    // Before any sort: a restart reads them from the start time
+    cloud_.carried("pDensity");
+    if (divergenceSolve_) cloud_.carried("pDivergence");
+    cloud_.prepareAccelerations();
+    computeFactor();
+    if (cloud_.freshStart())
+    {
+        // The first step's force limit
+        cloud_.accelerations(false);
+    }
+}
+
+
+Foam::scalar Foam::implicitSolver::maxDeltaT() const
+{
+    return limits_.maxDeltaT(cloud_.state(), 0, cloud_.viscous().nu);
+}
+
+
+void Foam::implicitSolver::step(const scalar dt)
+{
+    sphFluidState& s = cloud_.fluid();
+    scalarField& pDensity = cloud_.carried("pDensity");
+    const scalar rho0 = cloud_.rho0();
+    ++nSteps_;
+
+    // The velocity divergence-free at the state the last step left
+    if (divergenceSolve_)
+    {
+        scalar divergenceError = 0;
+        divergenceIterations_ += solve
+        (
+            dt, divergenceTolerance_, 1,
+            [&](label, scalar drhodt) { return dt*drhodt; },
+            cloud_.carried("pDivergence"), divergenceError
+        );
+    }
+
+    // Predict with the non-pressure accelerations, then make the predicted
+    // density the rest density
+    cloud_.accelerations(false);
+    cloud_.kick(dt);
+    densityIterations_ += solve
+    (
+        dt, tolerance_, 2,
+        [&](label i, scalar drhodt)
+        {
+            return s.rho[i] + dt*drhodt - rho0;
+        },
+        pDensity, lastDensityError_
+    );
+    sumDensityError_ += lastDensityError_;
+    maxDensityError_ = max(maxDensityError_, lastDensityError_);
+
+    cloud_.drift(dt);
+    cloud_.prepareAccelerations();
+    computeFactor();
+    s.p = pDensity;
+    if (divergenceSolve_) s.p += cloud_.carried("pDivergence");
+    cloud_.finishStep(dt);
+}
+
+
+void Foam::implicitSolver::describe(Ostream& os) const
+{
+    os  << "    pressureSolver " << name_ << ": tolerance " << tolerance_;
+    if (divergenceSolve_)
+    {
+        os  << ", divergenceTolerance " << divergenceTolerance_;
+    }
+    os  << ", maxIterations " << maxIterations_
+        << ", CFL " << limits_.CFL() << endl;
+}
+
+
+void Foam::implicitSolver::summary(Ostream& os) const
+{
+    const scalar steps = max(nSteps_, 1);
+    os  << name_ << ": " << nSteps_ << " steps, iterations per step "
+        << densityIterations_/steps << " (density) + "
+        << divergenceIterations_/steps << " (divergence), most "
+        << maxIterationsUsed_ << ", capped in " << capped_
+        << " solves; mean compression after the density solve: mean "
+        << sumDensityError_/steps << ", worst " << maxDensityError_
+        << ", last " << lastDensityError_ << nl;
+}

@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::implicitSolver
+
+Description
+    The incompressible pressure solvers' common part (dfsph, iisph): a
+    step of dt starts at a state whose neighbours, density and diagonal
+    alpha_i are known:
+        [divergence solve on v (dfsph)]; a = non-pressure accelerations
+        (gravity, viscosity, control); v* = v + dt a; density solve on v*;
+        x += dt v; neighbours, h, density, alpha at the new x.
+    Each solve iterates on the pressure p with the diagonal of the
+    pressure Poisson equation,
+        alpha_i = rho_i^2/(|sum_j m_j gradW_ij + sum_b m_b gradW_ib|^2
+                           + sum_j |m_j gradW_ij|^2)
+    (DFSPH's factor; IISPH's a_ii, Ihmsen et al. 2014, is the same sum
+    once its d_ii and d_ji are written out): the predicted error e_i
+    (rho_i + dt Drho_i/Dt - rho0, or dt Drho_i/Dt for the divergence)
+    changes p_i by e_i alpha_i/(2 dt^2), kept p_i >= 0 (projected Jacobi
+    relaxed by half: where p_i > 0 the error counts both ways, so too much
+    pressure relaxes; elsewhere only compression), and v += dt a_p(dp)
+    with the cloud's pressure pass (the kernels and wall terms WCSPH uses;
+    adami2012's wall pressure is extrapolated from dp without the
+    body-force term). Applying dp and summing the density rate again is
+    IISPH's d_ij expansion of the same product, in two pair passes. A
+    solve stops when the mean remaining error over the fluid, over rho0,
+    is within the tolerance (after at least 2 density and 1 divergence
+    iterations), or at maxIterations. Each solve starts from half its last
+    step's pressure (warm start). The particles' p is the sum of the
+    solves' pressures, the pressure the step applied; the parts are
+    carried fields (pDensity, pDivergence), written and read on restart,
+    so a restart continues the same run.
+
+        pressureSolver
+        {
+            type                dfsph;  // or iisph
+            tolerance           5e-4;   // mean compression after the density solve
+            divergenceTolerance 1e-3;   // dfsph: mean dt Drho/Dt/rho0 after its divergence solve
+            maxIterations       100;    // each solve's cap
+            CFL                 0.4;    // flow CFL h/|v|max (forceFactor, viscousFactor as stepLimits)
+            c0                  20;     // only with artificial viscosity (its alpha c0 mu term)
+        }
+
+    Needs summation density, the monaghan pressure gradient and a
+    non-conservative smoothing length (grad-h's Omega terms are not in the
+    diagonal): FatalIOError otherwise.
+
+SourceFiles
+    implicitSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef implicitSolver_H
+#define implicitSolver_H
+
+#include "pressureSolver.H"
+#include "stepLimits.H"
+#include "scalarField.H"
+#include "vectorField.H"
+
+namespace Foam
+{
+
+class implicitSolver
+:
+    public pressureSolver
+{
+    //- The model's name (messages) and whether it solves for a
+    //  divergence-free velocity before the density solve
+    const word name_;
+    const bool divergenceSolve_;
+
+    const stepLimits limits_;
+    const scalar tolerance_;
+    const scalar divergenceTolerance_;
+    const label maxIterations_;
+
+    //- Per particle: the factor alpha_i, and work arrays
+    scalarField alpha_;
+    scalarField dp_;
+    vectorField ap_;
+    scalarField drhodt_;
+
+    //- Statistics: steps, iterations of each solve, final errors
+    label nSteps_;
+    label densityIterations_, divergenceIterations_, maxIterationsUsed_;
+    scalar lastDensityError_, sumDensityError_, maxDensityError_;
+    label capped_;
+
+    //- alpha_i at the current lists
+    void computeFactor();
+
+    //- v += dt a_p(dp)
+    void applyPressure(const scalarField& dp, const scalar dt);
+
+    //- One solve: warm start from half of p, then projected Jacobi until
+    //  the mean error is within tolerance; returns iterations used
+    template<class Error>
+    label solve
+    (
+        const scalar dt,
+        const scalar tolerance,
+        const label minIterations,
+        const Error& error,
+        scalarField& p,
+        scalar& finalError
+    );
+
+public:
+
+    implicitSolver
+    (
+        const word& name,
+        const bool divergenceSolve,
+        const dictionary& dict,
+        sphCloud& cloud
+    );
+
+    virtual void start();
+    virtual scalar maxDeltaT() const;
+    virtual void step(const scalar dt);
+    virtual scalar soundSpeed() const { return 0; }
+    virtual void describe(Ostream& os) const;
+    virtual void summary(Ostream& os) const;
+
+    //- Mean compression after the last density solve, over rho0
+    scalar lastDensityError() const { return lastDensityError_; }
+};
+
+} // End namespace Foam
+
+#endif
