@@ -2,7 +2,8 @@
 """Table, fits and chart of the dam-break benchmark run by tests/benchmark/run.
 
 Usage: benchmark.py BENCH_DIR N [N ...]
-Reads BENCH_DIR/sph-N/{log,time}.sphFoam.t{1,2} and
+Reads BENCH_DIR/<code>-N/{log,time}.sphFoam.t{1,2} for each code of
+BENCH_SOLVERS (default "sph dfsph iisph"; sph is wcsph) and
 BENCH_DIR/interFoam-N/time.interFoam.t1; writes BENCH_DIR/benchmark.csv
 and BENCH_DIR/benchmark.png. Missing or failed runs show as '-'.
 """
@@ -18,13 +19,14 @@ import matplotlib.pyplot as plt
 import matplotlib.ticker
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from timefiles import grab, elapsed, rss_mb, exit_ok  # noqa: E402
+from timefiles import grab, grab_all, elapsed, rss_mb, exit_ok  # noqa: E402
 
 THREADS = (1, 2)
+SOLVERS = os.environ.get("BENCH_SOLVERS", "sph dfsph iisph").split()
 
 
-def sph_run(d, N, t):
-    log, tim = f"{d}/sph-{N}/log.sphFoam.t{t}", f"{d}/sph-{N}/time.sphFoam.t{t}"
+def sph_run(d, code, N, t):
+    log, tim = f"{d}/{code}-{N}/log.sphFoam.t{t}", f"{d}/{code}-{N}/time.sphFoam.t{t}"
     if not exit_ok(tim):
         return None
     r = dict(
@@ -36,6 +38,9 @@ def sph_run(d, N, t):
     if None in r.values():
         return None
     r["rate"] = r["fluid"]*r["steps"]/r["wall"]/1e6
+    # Pressure iterations per step (dfsph: both solves); 0 for wcsph
+    its = grab_all(log, r"iterations per step (\S+) \(density\) \+ (\S+) \(divergence\)")
+    r["its"] = sum(its) if its else 0.0
     r["bpp"] = r["rss"]*2**20/(r["fluid"] + r["boundary"])
     return r
 
@@ -52,7 +57,7 @@ def fit(x, y):
 
 
 def main(d, Ns):
-    runs = {(N, t): sph_run(d, N, t) for N in Ns for t in THREADS}
+    runs = {(c, N, t): sph_run(d, c, N, t) for c in SOLVERS for N in Ns for t in THREADS}
     ifoam = {N: interfoam_wall(d, N) for N in Ns}
     try:
         rev = subprocess.run(["git", "-C", os.path.dirname(__file__),
@@ -60,7 +65,7 @@ def main(d, Ns):
                              capture_output=True, text=True).stdout.strip()
     except OSError:
         rev = "?"
-    end = grab(f"{d}/sph-{Ns[0]}/system/caseParameters",
+    end = grab(f"{d}/{SOLVERS[0]}-{Ns[0]}/system/caseParameters",
                r"(?m)^endTime\s+(\S+);", str)
 
     print(f"""
@@ -73,21 +78,27 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
   Mpart-steps/s  fluid particles x steps / wall_s / 1e6 (time-loop rate)
   bytes/particle peak RSS / (fluid + boundary particles); includes the mesh
                  and OpenFOAM's own memory, so overstates small cases
+  its/step       pressure iterations per step (dfsph: density + divergence)
+  wall_s/sim_s   wall_s per simulated second
   interFoam_wall_s  interFoam's whole process, 1 process, 12 N^2 cells (same N)
 """)
-    cols = ["N", "fluid", "boundary", "steps", "threads", "wall_s", "total_s",
-            "Mpart-steps/s", "peakRSS_MB", "bytes/particle", "interFoam_wall_s"]
+    cols = ["solver", "N", "fluid", "boundary", "steps", "its/step", "threads", "wall_s",
+            "wall_s/sim_s", "total_s", "Mpart-steps/s", "peakRSS_MB", "bytes/particle",
+            "interFoam_wall_s"]
     # Column formats: width from the header, then precision
-    fmts = ["d", "d", "d", "d", "d", ".3f", ".3f", ".3f", ".1f", ".0f", ".3f"]
+    fmts = ["s", "d", "d", "d", "d", ".1f", "d", ".3f", ".1f", ".3f", ".3f", ".1f", ".0f", ".3f"]
     widths = [max(len(c), 6) + 2 for c in cols]
     print("".join(f"{c:>{w}}" for c, w in zip(cols, widths)))
     rows = []
-    for N in Ns:
+    name = {"sph": "wcsph"}
+    for c in SOLVERS:
+      for N in Ns:
         for t in THREADS:
-            r = runs[(N, t)] or {}
-            row = [N, r.get("fluid"), r.get("boundary"), r.get("steps"), t,
-                   r.get("wall"), r.get("total"), r.get("rate"), r.get("rss"),
-                   r.get("bpp"), ifoam[N] if t == 1 else None]
+            r = runs[(c, N, t)] or {}
+            row = [name.get(c, c), N, r.get("fluid"), r.get("boundary"), r.get("steps"),
+                   r.get("its"), t, r.get("wall"),
+                   r["wall"]/float(end) if r else None, r.get("total"), r.get("rate"),
+                   r.get("rss"), r.get("bpp"), ifoam[N] if t == 1 else None]
             rows.append(row)
             print("".join(f"{'-' if v is None else format(v, f):>{w}}"
                           for v, f, w in zip(row, fmts, widths)))
@@ -100,24 +111,33 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
     print("\nCost exponent p: wall_s/steps ~ fluid^p "
           "(least squares over the sizes; 1 = linear)")
     fig, ax = plt.subplots(figsize=(6, 4))
-    for t in THREADS:
-        ok = [runs[(N, t)] for N in Ns if runs[(N, t)]]
+    for c in SOLVERS:
+      for t in THREADS:
+        ok = [runs[(c, N, t)] for N in Ns if runs[(c, N, t)]]
         x = [r["fluid"] for r in ok]
         p = fit(x, [r["wall"]/r["steps"] for r in ok])
-        print(f"  {t} thread(s): p = " + ("-" if p is None else f"{p:.3f}")
+        print(f"  {name.get(c, c)}, {t} thread(s): p = " + ("-" if p is None else f"{p:.3f}")
               + f"  ({len(ok)} sizes)")
-        ax.plot(x, [r["rate"] for r in ok], "o-", label=f"{t} thread(s)")
-    for N in Ns:
-        a, b = runs[(N, 1)], runs[(N, 2)]
+        ax.plot(x, [r["rate"] for r in ok], "o-", label=f"{name.get(c, c)}, {t} thread(s)")
+      for N in Ns:
+        a, b = runs[(c, N, 1)], runs[(c, N, 2)]
         if a and b:
-            print(f"  N = {N}: 2-thread speed-up {a['wall']/b['wall']:.2f}x")
+            print(f"  {name.get(c, c)} N = {N}: 2-thread speed-up {a['wall']/b['wall']:.2f}x")
+    # Wall time per simulated second against wcsph's, same N and threads
+    for c in SOLVERS[1:]:
+        for N in Ns:
+            for t in THREADS:
+                a, b = runs.get((SOLVERS[0], N, t)), runs[(c, N, t)]
+                if a and b:
+                    print(f"  N = {N}, {t} thread(s): {name.get(c, c)} takes "
+                          f"{b['wall']/a['wall']:.2f}x {name.get(SOLVERS[0], SOLVERS[0])}'s wall time")
     # Marginal memory: slope of peak RSS against particles, free of the
     # fixed libraries/mesh share that inflates bytes/particle
-    ok = [runs[(N, 1)] for N in Ns if runs[(N, 1)]]
+    ok = [runs[(SOLVERS[0], N, 1)] for N in Ns if runs[(SOLVERS[0], N, 1)]]
     if len(ok) > 1:
         n = [r["fluid"] + r["boundary"] for r in ok]
         s = np.polyfit(n, [r["rss"]*2**20 for r in ok], 1)[0]
-        print(f"  marginal memory (1 thread, slope of peak RSS): "
+        print(f"  marginal memory ({name.get(SOLVERS[0], SOLVERS[0])}, 1 thread, slope of peak RSS): "
               f"{s:.0f} bytes/particle")
 
     ax.set_xscale("log")
@@ -127,8 +147,8 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
     ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
     ax.set_xlabel("fluid particles")
     ax.set_ylabel("million particle-steps / s (time loop)")
+    ax.set_yscale("log")
     ax.set_title(f"sphFoam dam break, endTime {end} s")
-    ax.set_ylim(bottom=0)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
