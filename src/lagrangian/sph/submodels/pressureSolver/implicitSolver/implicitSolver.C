@@ -79,24 +79,29 @@ Foam::implicitSolver::implicitSolver
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::implicitSolver::computeFactor()
+void Foam::implicitSolver::diagonal
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    const bool walls,
+    scalarField& alpha
+)
 {
-    const sphFluidState& s = cloud_.state();
-    const sphKernelTable& W = cloud_.kernelTable();
-    const bool walls = cloud_.boundary().active();
     const label n = s.size();
-    alpha_.setSize(n);
+    alpha.setSize(n);
     #pragma omp parallel for schedule(dynamic, 256)
     for (label i = 0; i < n; ++i)
     {
+        // A pressure on i alone moves i by its own gradient sum and each
+        // neighbour j back by m_i gradW_ij: both change rho_i
         vector sumGrad(Zero);
         scalar sumSq = 0;
         for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
         {
             const label j = s.fluidNbr[k];
-            const vector g = s.m[j]*s.gradW[k]*(s.x[i] - s.x[j]);
-            sumGrad += g;
-            sumSq += magSqr(g);
+            const vector g = s.gradW[k]*(s.x[i] - s.x[j]);
+            sumGrad += s.m[j]*g;
+            sumSq += s.m[i]*s.m[j]*magSqr(g);
         }
         if (walls)
         {
@@ -111,8 +116,18 @@ void Foam::implicitSolver::computeFactor()
             );
         }
         const scalar denom = magSqr(sumGrad) + sumSq;
-        alpha_[i] = denom > VSMALL ? sqr(s.rho[i])/denom : 0;
+        alpha[i] = denom > VSMALL ? sqr(s.rho[i])/denom : 0;
     }
+}
+
+
+void Foam::implicitSolver::computeFactor()
+{
+    diagonal
+    (
+        cloud_.state(), cloud_.kernelTable(), cloud_.boundary().active(),
+        alpha_
+    );
 }
 
 

@@ -12,9 +12,10 @@ Description
     Each solve iterates on the pressure p with the diagonal of the
     pressure Poisson equation,
         alpha_i = rho_i^2/(|sum_j m_j gradW_ij + sum_b m_b gradW_ib|^2
-                           + sum_j |m_j gradW_ij|^2)
-    (DFSPH's factor; IISPH's a_ii, Ihmsen et al. 2014, is the same sum
-    once its d_ii and d_ji are written out): the predicted error e_i
+                           + sum_j m_i m_j |gradW_ij|^2)
+    (DFSPH's factor, whose last sum is sum_j |m_j gradW_ij|^2 for equal
+    masses; IISPH's a_ii, Ihmsen et al. 2014, is the same sum once its
+    d_ii and d_ji are written out): the predicted error e_i
     (rho_i + dt Drho_i/Dt - rho0, or dt Drho_i/Dt for the divergence)
     changes p_i by e_i alpha_i/(2 dt^2), kept p_i >= 0 (projected Jacobi
     relaxed by half: where p_i > 0 the error counts both ways, so too much
@@ -55,6 +56,7 @@ SourceFiles
 
 #include "pressureSolver.H"
 #include "stepLimits.H"
+#include "sphKernelTable.H"
 #include "scalarField.H"
 #include "vectorField.H"
 
@@ -87,7 +89,7 @@ class implicitSolver
     scalar lastDensityError_, sumDensityError_, maxDensityError_;
     label capped_;
 
-    //- alpha_i at the current lists
+    //- alpha_i at the cloud's current lists
     void computeFactor();
 
     //- v += dt a_p(dp)
@@ -107,6 +109,16 @@ class implicitSolver
     );
 
 public:
+
+    //- The diagonal alpha_i (above) on a state's lists and pair
+    //  gradients, walls included if there are any
+    static void diagonal
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const bool walls,
+        scalarField& alpha
+    );
 
     implicitSolver
     (
