@@ -1,6 +1,7 @@
 """The stability study's table and map. Usage: stability.py RUNS
 
-Each run (RUNS/<scene>/<model>-c<CFL>-h<h/dx>-e<epsilon>) is classified:
+Each run (RUNS/<scene>/<model>-c<CFL>-h<h/dx>-e<epsilon>; <model> is
+<solver>_<model> for the implicit pressure solvers) is classified:
   failed    crash or NaN, time step collapsed (minDeltaT), over the time
             limit, particles lost, or energy growth: kinetic energy above
             the column's potential energy M g a (dam break) or above its
@@ -27,6 +28,8 @@ from analysis import clusters  # noqa: E402
 runs = sys.argv[1]
 G, A, DX_SPARSE = 9.81, 0.146, 0.01
 MODELS = ['fixed', 'adaptiveDensity', 'adaptiveGated', 'gradH', 'contourDensity', 'contourDensityH0']
+# The implicit solvers' runs: <solver>_<model>
+MODELS += [f'{s}_{m}' for s in ('dfsph', 'iisph') for m in MODELS]
 
 
 def classify(case, scene):
@@ -79,7 +82,7 @@ for scene in sorted(os.listdir(runs)):
 cols = ['scene', 'model', 'CFL', 'hByDx', 'epsilon', 'status', 'reason', 'maxErr', 'seconds']
 write_csv('stability.csv', rows, cols, 4)
 
-print(f"{'scene':>9} {'model':>17} {'stable':>6} {'degr.':>5} {'failed':>6}  where it fails")
+print(f"{'scene':>9} {'model':>23} {'stable':>6} {'degr.':>5} {'failed':>6}  where it fails")
 for scene in sorted({r['scene'] for r in rows}):
     for model in MODELS:
         fam = [r for r in rows if r['scene'] == scene and r['model'] == model]
@@ -89,7 +92,7 @@ for scene in sorted({r['scene'] for r in rows}):
         where = ', '.join(f"CFL {r['CFL']:g} h/dx {r['hByDx']:g}"
                           + (f" eps {r['epsilon']}" if r['epsilon'] != '-' else '')
                           + f" ({r['reason']})" for r in bad)
-        print(f"{scene:>9} {model:>17} {sum(r['status'] == 'stable' for r in fam):6d} "
+        print(f"{scene:>9} {model:>23} {sum(r['status'] == 'stable' for r in fam):6d} "
               f"{sum(r['status'] == 'degraded' for r in fam):5d} "
               f"{sum(r['status'] == 'failed' for r in fam):6d}  {where or '-'}")
 
