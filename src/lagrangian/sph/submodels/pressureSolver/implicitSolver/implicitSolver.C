@@ -189,6 +189,18 @@ Foam::label Foam::implicitSolver::solve
             sumE += p[i] > 0 ? mag(e) : max(e, scalar(0));
         }
         finalError = sumE/max(n, 1)/rho0;
+        if (!std::isfinite(finalError) || finalError > 1e3)
+        {
+            // Stop before non-finite velocities reach the drift
+            FatalErrorInFunction
+                << name_ << ": the pressure iteration diverged at t = "
+                << cloud_.mesh().time().timeName() << " (iteration " << it
+                << ", mean error " << finalError << "); the last written"
+                << " time holds the last good state. A smaller CFL or"
+                << " maxDeltaT, or h nearer 1.3 dx (the stability study:"
+                << " tutorials/kernelLength/stability), keeps it bounded"
+                << exit(FatalError);
+        }
         if ((finalError <= tolerance && it >= minIterations) || it >= maxIterations_)
         {
             break;
