@@ -165,8 +165,8 @@ Foam::label Foam::implicitSolver::solve
 
     // Warm start: half the last step's pressure. Measured on the
     // hydrostatic column: all of it leaves the column bouncing (KE
-    // 0.005-0.02 J, profile 30 % off at tolerance 5e-4), half settles it
-    // (1e-5 J, 1.3 %): the solve then rebuilds the field every step
+    // 0.005-0.13 J at rest, profile 31-57 % off at tolerance 5e-4), half
+    // settles it (1e-5-1e-4 J, 1.3 %): the solve rebuilds it every step
     p *= 0.5;
     if (gMax(p) > 0) applyPressure(p, dt);
 
@@ -239,6 +239,8 @@ Foam::scalar Foam::implicitSolver::maxDeltaT() const
 
 void Foam::implicitSolver::step(const scalar dt)
 {
+    // Looked up every step: pointers kept from start() instead crashed
+    // the restart case with heap corruption (cause not yet found)
     sphFluidState& s = cloud_.fluid();
     scalarField& pDensity = cloud_.carried("pDensity");
     const scalar rho0 = cloud_.rho0();
