@@ -27,7 +27,9 @@ Foam::implicitSolver::implicitSolver
     lastDensityError_(0),
     sumDensityError_(0),
     maxDensityError_(0),
-    capped_(0)
+    capped_(0),
+    pDensity_(nullptr),
+    pDivergence_(nullptr)
 {
     if (!(tolerance_ > 0) || !(divergenceTolerance_ > 0) || maxIterations_ < 2)
     {
@@ -218,9 +220,10 @@ Foam::label Foam::implicitSolver::solve
 
 void Foam::implicitSolver::start()
 {
-    // Before any sort: a restart reads them from the start time
-    cloud_.carried("pDensity");
-    if (divergenceSolve_) cloud_.carried("pDivergence");
+    // Before any sort: a restart reads them from the start time. The
+    // cloud keeps them (and permutes them in place) for the whole run
+    pDensity_ = &cloud_.carried("pDensity");
+    if (divergenceSolve_) pDivergence_ = &cloud_.carried("pDivergence");
     cloud_.prepareAccelerations();
     computeFactor();
     if (cloud_.freshStart())
@@ -239,22 +242,19 @@ Foam::scalar Foam::implicitSolver::maxDeltaT() const
 
 void Foam::implicitSolver::step(const scalar dt)
 {
-    // Looked up every step: pointers kept from start() instead crashed
-    // the restart case with heap corruption (cause not yet found)
     sphFluidState& s = cloud_.fluid();
-    scalarField& pDensity = cloud_.carried("pDensity");
     const scalar rho0 = cloud_.rho0();
     ++nSteps_;
 
     // The velocity divergence-free at the state the last step left
-    if (divergenceSolve_)
+    if (pDivergence_)
     {
         scalar divergenceError = 0;
         divergenceIterations_ += solve
         (
             dt, divergenceTolerance_, 1,
             [&](label, scalar drhodt) { return dt*drhodt; },
-            cloud_.carried("pDivergence"), divergenceError
+            *pDivergence_, divergenceError
         );
     }
 
@@ -269,7 +269,7 @@ void Foam::implicitSolver::step(const scalar dt)
         {
             return s.rho[i] + dt*drhodt - rho0;
         },
-        pDensity, lastDensityError_
+        *pDensity_, lastDensityError_
     );
     sumDensityError_ += lastDensityError_;
     maxDensityError_ = max(maxDensityError_, lastDensityError_);
@@ -277,8 +277,8 @@ void Foam::implicitSolver::step(const scalar dt)
     cloud_.drift(dt);
     cloud_.prepareAccelerations();
     computeFactor();
-    s.p = pDensity;
-    if (divergenceSolve_) s.p += cloud_.carried("pDivergence");
+    s.p = *pDensity_;
+    if (pDivergence_) s.p += *pDivergence_;
     cloud_.finishStep(dt);
 }
 

@@ -89,6 +89,11 @@ class implicitSolver
     scalar lastDensityError_, sumDensityError_, maxDensityError_;
     label capped_;
 
+    //- The solves' pressures, the cloud's carried fields (set by start();
+    //  no divergence solve: null)
+    scalarField* pDensity_;
+    scalarField* pDivergence_;
+
     //- alpha_i at the cloud's current lists
     void computeFactor();
 
