@@ -7,6 +7,13 @@
     and the predicted density of i changes by dt times the continuity sum
     of those velocity changes. alpha_i times that change per unit p_i over
     dt^2 must be -1 (to the kernel table's interpolation error).
+
+    The solves' iteration (implicitSolver::projectedJacobi) on operators
+    written here from the same equations by brute force over all pairs
+    with the kernel's own gradient: a compressed lattice reaches the
+    density tolerance, and a converging velocity field is made
+    divergence-free to the divergence tolerance, each in the iterations
+    measured (with a margin), with p >= 0 and the errors checked here.
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
@@ -16,6 +23,104 @@
 #include "IStringStream.H"
 
 using namespace Foam;
+
+namespace
+{
+
+//- Lists and pair gradients as the cloud keeps them: (dW/dr)/r per pair
+void buildLists(sphFluidState& s, const sphKernelTable& W, const scalar h)
+{
+    cellGrid grid;
+    boundBox box(s.x);
+    box.inflate(0.1);
+    grid.reset(box, sphKernel::kappa*h, Vector<label>(1, 1, -1));
+    s.permute(grid.sort(s.x));
+    grid.pairs(s.x, s.h, sphKernel::kappa, s.fluidNbr);
+    s.gradW.setSize(s.fluidNbr.nPairs());
+    for (label i = 0; i < s.size(); ++i)
+    {
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const scalar r = mag(s.x[i] - s.x[s.fluidNbr[k]]);
+            s.gradW[k] = W.dWdr(r, h, h)/r;
+        }
+    }
+}
+
+
+//- A side x side 2D lattice of spacing dx, masses rho0 D^2 (D >= dx
+//  compresses it), densities summed here, at rest
+sphFluidState lattice
+(
+    const label side, const scalar dx, const scalar D, const scalar h,
+    const sphKernel& kernel, const sphKernelTable& W
+)
+{
+    sphFluidState s;
+    s.nDim = 2;
+    s.setSize(side*side);
+    forAll(s.x, i)
+    {
+        s.x[i] = point((i % side)*dx, (i/side)*dx, 0);
+        s.U[i] = Zero;
+        s.h[i] = h;
+        s.m[i] = 1000*D*D;
+        s.id[i] = i;
+    }
+    forAll(s.x, i)
+    {
+        s.rho[i] = 0;
+        forAll(s.x, j) s.rho[i] += s.m[j]*kernel.W(mag(s.x[i] - s.x[j]), h);
+    }
+    buildLists(s, W, h);
+    return s;
+}
+
+
+//- The brute-force operators: continuity Drho/Dt and v += dt a_p(dp)
+struct bruteForce
+{
+    sphFluidState& s;
+    const sphKernel& kernel;
+    const scalar h, dt;
+
+    bool near(label i, label j) const
+    {
+        return j != i && mag(s.x[i] - s.x[j]) < sphKernel::kappa*h;
+    }
+
+    void rate(scalarField& drhodt) const
+    {
+        drhodt.setSize(s.size());
+        forAll(s.x, i)
+        {
+            drhodt[i] = 0;
+            forAll(s.x, j)
+            {
+                if (!near(i, j)) continue;
+                drhodt[i] += s.m[j]*((s.U[i] - s.U[j]) & kernel.gradW(s.x[i] - s.x[j], h));
+            }
+        }
+    }
+
+    void apply(const scalarField& dp) const
+    {
+        vectorField a(s.size(), Zero);
+        forAll(s.x, i)
+        {
+            forAll(s.x, j)
+            {
+                if (!near(i, j)) continue;
+                a[i] -= s.m[j]*(dp[i]/sqr(s.rho[i]) + dp[j]/sqr(s.rho[j]))
+                   *kernel.gradW(s.x[i] - s.x[j], h);
+            }
+        }
+        s.U += dt*a;
+    }
+};
+
+} // End anonymous namespace
+
 
 TEST(implicitSolverDiagonal, matchesTheMomentumAndContinuityEquations)
 {
@@ -39,22 +144,7 @@ TEST(implicitSolverDiagonal, matchesTheMomentumAndContinuityEquations)
         s.id[i] = i;
     }
 
-    // Lists and pair gradients as the cloud keeps them: (dW/dr)/r per pair
-    cellGrid grid;
-    boundBox box(s.x);
-    box.inflate(0.1);
-    grid.reset(box, kernel->kappa*h, Vector<label>(1, 1, -1));
-    s.permute(grid.sort(s.x));
-    grid.pairs(s.x, s.h, sphKernel::kappa, s.fluidNbr);
-    s.gradW.setSize(s.fluidNbr.nPairs());
-    for (label i = 0; i < s.size(); ++i)
-    {
-        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
-        {
-            const scalar r = mag(s.x[i] - s.x[s.fluidNbr[k]]);
-            s.gradW[k] = W.dWdr(r, h, h)/r;
-        }
-    }
+    buildLists(s, W, h);
 
     scalarField alpha;
     implicitSolver::diagonal(s, W, false, alpha);
@@ -89,4 +179,105 @@ TEST(implicitSolverDiagonal, matchesTheMomentumAndContinuityEquations)
     }
     EXPECT_EQ(checked, side*side);
     EXPECT_LT(worst, 1e-5) << "alpha_i d rho_i/(dt^2 p_i) differs from -1 by " << worst;
+}
+
+
+TEST(implicitSolverIteration, compressedLatticeReachesTheDensityTolerance)
+{
+    // 14 x 14 particles of 1.02 dx's mass on a dx lattice: 4 % compressed
+    const label side = 14;
+    const scalar dx = 0.01, h = 1.3*dx, dt = 1e-3, rho0 = 1000, tol = 5e-4;
+    IStringStream is("type wendlandC2;");
+    const autoPtr<sphKernel> kernel(sphKernel::New(dictionary(is), 2));
+    const sphKernelTable W(*kernel);
+    sphFluidState s = lattice(side, dx, 1.02*dx, h, *kernel, W);
+    const bruteForce op{s, *kernel, h, dt};
+
+    scalarField alpha;
+    implicitSolver::diagonal(s, W, false, alpha);
+    auto error = [&](label i, scalar drhodt) { return s.rho[i] + dt*drhodt - rho0; };
+    auto meanCompression = [&]()
+    {
+        scalarField drhodt;
+        op.rate(drhodt);
+        scalar sum = 0, worst = 0;
+        forAll(s.x, i)
+        {
+            const scalar e = error(i, drhodt[i]);
+            sum += max(e, scalar(0));
+            worst = max(worst, e);
+        }
+        return Pair<scalar>(sum/s.size()/rho0, worst/rho0);
+    };
+    const Pair<scalar> before = meanCompression();
+    ASSERT_GT(before.first(), 20*tol) << "the lattice is not compressed";
+
+    scalarField p(s.size(), Zero), dp, drhodt;
+    scalar finalError = 0;
+    const label it = implicitSolver::projectedJacobi
+    (
+        alpha, 1/(dt*dt), rho0, tol, 2, 100,
+        [&](scalarField& r) { op.rate(r); },
+        [&](const scalarField& d) { op.apply(d); },
+        error, p, dp, drhodt, finalError
+    );
+    const Pair<scalar> after = meanCompression();
+    Info<< "compressed lattice: mean compression " << before.first() << " -> "
+        << after.first() << " (worst " << before.second() << " -> "
+        << after.second() << ") in " << it << " iterations" << endl;
+    EXPECT_LE(finalError, tol);
+    // Measured 25 iterations (mean 0.036 -> 4.3e-4, worst 0.051 -> 1.3e-3)
+    EXPECT_LE(it, 30);
+    EXPECT_LE(after.first(), tol);
+    // The worst particle too: the mean must not hide a compressed corner
+    EXPECT_LT(after.second(), 10*tol);
+    EXPECT_GE(min(p), 0);
+}
+
+
+TEST(implicitSolverIteration, convergingFlowIsMadeDivergenceFree)
+{
+    // A lattice at its own spacing, every particle moving toward the
+    // centre at 0.5 m/s per 0.1 m: Drho/Dt > 0 everywhere
+    const label side = 14;
+    const scalar dx = 0.01, h = 1.3*dx, dt = 1e-3, rho0 = 1000, tol = 1e-3;
+    IStringStream is("type wendlandC2;");
+    const autoPtr<sphKernel> kernel(sphKernel::New(dictionary(is), 2));
+    const sphKernelTable W(*kernel);
+    sphFluidState s = lattice(side, dx, dx, h, *kernel, W);
+    const point centre(0.5*(side - 1)*dx, 0.5*(side - 1)*dx, 0);
+    forAll(s.x, i) s.U[i] = -5*(s.x[i] - centre);
+    const bruteForce op{s, *kernel, h, dt};
+
+    scalarField alpha;
+    implicitSolver::diagonal(s, W, false, alpha);
+    auto error = [&](label, scalar drhodt) { return dt*drhodt; };
+    auto meanDivergence = [&]()
+    {
+        scalarField drhodt;
+        op.rate(drhodt);
+        scalar sum = 0;
+        forAll(s.x, i) sum += max(dt*drhodt[i], scalar(0));
+        return sum/s.size()/rho0;
+    };
+    const scalar before = meanDivergence();
+    ASSERT_GT(before, 5*tol) << "the flow does not converge";
+
+    scalarField p(s.size(), Zero), dp, drhodt;
+    scalar finalError = 0;
+    const label it = implicitSolver::projectedJacobi
+    (
+        alpha, 1/(dt*dt), rho0, tol, 1, 100,
+        [&](scalarField& r) { op.rate(r); },
+        [&](const scalarField& d) { op.apply(d); },
+        error, p, dp, drhodt, finalError
+    );
+    const scalar after = meanDivergence();
+    Info<< "converging flow: mean dt Drho/Dt/rho0 " << before << " -> " << after
+        << " in " << it << " iterations" << endl;
+    EXPECT_LE(finalError, tol);
+    EXPECT_LE(after, tol);
+    // Measured 11 iterations (0.0087 -> 9.3e-4)
+    EXPECT_LE(it, 15);
+    EXPECT_GE(min(p), 0);
 }

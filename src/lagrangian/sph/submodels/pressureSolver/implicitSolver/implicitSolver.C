@@ -19,6 +19,7 @@ Foam::implicitSolver::implicitSolver
     limits_(dict),
     tolerance_(dict.getOrDefault<scalar>("tolerance", 5e-4)),
     divergenceTolerance_(dict.getOrDefault<scalar>("divergenceTolerance", 1e-3)),
+    divergenceDensity_(dict.getOrDefault<scalar>("divergenceDensity", 0.6)),
     maxIterations_(dict.getOrDefault<label>("maxIterations", 100)),
     nSteps_(0),
     densityIterations_(0),
@@ -39,6 +40,13 @@ Foam::implicitSolver::implicitSolver
             << " 1e-3: mean compression, mean dt Drho/Dt over rho0) and"
             << " maxIterations " << maxIterations_ << " at least 2"
             << " (default 100)" << exit(FatalIOError);
+    }
+    if (!(divergenceDensity_ >= 0 && divergenceDensity_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "divergenceDensity " << divergenceDensity_ << " must be in [0, 1)"
+            << " (default 0.6: particles below 0.6 rho0 take no part in the"
+            << " divergence solve; 0: all do)" << exit(FatalIOError);
     }
     const dictionary& cd = cloud.dict();
     if (cloud.density() != sphCloud::densityForm::summation)
@@ -160,10 +168,8 @@ Foam::label Foam::implicitSolver::solve
     scalar& finalError
 )
 {
-    const label n = cloud_.state().size();
     const scalar invDt2 = 1/(dt*dt);
     const scalar rho0 = cloud_.rho0();
-    dp_.setSize(n);
 
     // Warm start: half the last step's pressure. Measured on the
     // hydrostatic column: all of it leaves the column bouncing (KE
@@ -172,43 +178,24 @@ Foam::label Foam::implicitSolver::solve
     p *= 0.5;
     if (gMax(p) > 0) applyPressure(p, dt);
 
-    // Projected Jacobi on p >= 0, e <= 0, p e = 0: where the fluid is
-    // under pressure its error is signed, so a pressure that pushed too
-    // hard relaxes; where it is not, only compression counts. Relaxed by
-    // half (as IISPH): the factor is the diagonal alone, and at 0.7 the
-    // a/40 dam break already hit the iteration cap in 21 of 400 steps
-    label it = 0;
-    for (;; ++it)
+    const label it = projectedJacobi
+    (
+        alpha_, invDt2, rho0, tolerance, minIterations, maxIterations_,
+        [&](scalarField& rate) { cloud_.densityRate(rate); },
+        [&](const scalarField& dp) { applyPressure(dp, dt); },
+        error, p, dp_, drhodt_, finalError
+    );
+    if (!std::isfinite(finalError) || finalError > divergedError)
     {
-        cloud_.densityRate(drhodt_);
-        scalar sumE = 0;
-        #pragma omp parallel for schedule(static) reduction(+:sumE)
-        for (label i = 0; i < n; ++i)
-        {
-            const scalar e = error(i, drhodt_[i]);
-            const scalar pNew = max(p[i] + 0.5*e*alpha_[i]*invDt2, scalar(0));
-            dp_[i] = pNew - p[i];
-            sumE += p[i] > 0 ? mag(e) : max(e, scalar(0));
-        }
-        finalError = sumE/max(n, 1)/rho0;
-        if (!std::isfinite(finalError) || finalError > 1e3)
-        {
-            // Stop before non-finite velocities reach the drift
-            FatalErrorInFunction
-                << name_ << ": the pressure iteration diverged at t = "
-                << cloud_.mesh().time().timeName() << " (iteration " << it
-                << ", mean error " << finalError << "); the last written"
-                << " time holds the last good state. A smaller CFL or"
-                << " maxDeltaT, or h nearer 1.3 dx (the stability study:"
-                << " tutorials/kernelLength/stability), keeps it bounded"
-                << exit(FatalError);
-        }
-        if ((finalError <= tolerance && it >= minIterations) || it >= maxIterations_)
-        {
-            break;
-        }
-        p += dp_;
-        applyPressure(dp_, dt);
+        // Stopped before non-finite velocities reach the drift
+        FatalErrorInFunction
+            << name_ << ": the pressure iteration diverged at t = "
+            << cloud_.mesh().time().timeName() << " (iteration " << it
+            << ", mean error " << finalError << "); the last written"
+            << " time holds the last good state. A smaller CFL or"
+            << " maxDeltaT, or h nearer 1.3 dx (the stability study:"
+            << " tutorials/kernelLength/stability), keeps it bounded"
+            << exit(FatalError);
     }
     if (it >= maxIterations_) ++capped_;
     maxIterationsUsed_ = max(maxIterationsUsed_, it);
@@ -249,12 +236,22 @@ void Foam::implicitSolver::step(const scalar dt)
     // The velocity divergence-free at the state the last step left
     if (pDivergence_)
     {
+        // Deficient particles: no error, and no pressure to warm-start from
+        const scalar rhoMin = divergenceDensity_*rho0;
+        scalarField& pv = *pDivergence_;
+        forAll(pv, i)
+        {
+            if (s.rho[i] < rhoMin) pv[i] = 0;
+        }
         scalar divergenceError = 0;
         divergenceIterations_ += solve
         (
             dt, divergenceTolerance_, 1,
-            [&](label, scalar drhodt) { return dt*drhodt; },
-            *pDivergence_, divergenceError
+            [&](label i, scalar drhodt)
+            {
+                return s.rho[i] < rhoMin ? 0 : dt*drhodt;
+            },
+            pv, divergenceError
         );
     }
 

@@ -27,7 +27,14 @@ Description
     solve stops when the mean remaining error over the fluid, over rho0,
     is within the tolerance (after at least 2 density and 1 divergence
     iterations), or at maxIterations. Each solve starts from half its last
-    step's pressure (warm start). The particles' p is the sum of the
+    step's pressure (warm start). A particle whose density is below
+    divergenceDensity rho0 (a splash or the free surface: its kernel is
+    not full) takes no part in the divergence solve, as SPlisHSPlasH
+    skips particles with fewer than 20 (3D) or 7 (2D) neighbours, about
+    0.6 of a full kernel at its h: its Drho/Dt is not the fluid's
+    divergence, and a few neighbours at the edge of its support give it a
+    diagonal large enough to blow a velocity-controlled ball apart
+    (keyFrame3D). The particles' p is the sum of the
     solves' pressures, the pressure the step applied; the parts are
     carried fields (pDensity, pDivergence), written and read on restart,
     so a restart continues the same run.
@@ -37,6 +44,7 @@ Description
             type                dfsph;  // or iisph
             tolerance           5e-4;   // mean compression after the density solve
             divergenceTolerance 1e-3;   // dfsph: mean dt Drho/Dt/rho0 after its divergence solve
+            divergenceDensity   0.6;    // dfsph: below this rho/rho0, no divergence solve
             maxIterations       100;    // each solve's cap
             CFL                 0.4;    // flow CFL h/|v|max (forceFactor, viscousFactor as stepLimits)
             c0                  20;     // only with artificial viscosity (its alpha c0 mu term)
@@ -48,6 +56,7 @@ Description
 
 SourceFiles
     implicitSolver.C
+    implicitSolverTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -75,6 +84,7 @@ class implicitSolver
     const stepLimits limits_;
     const scalar tolerance_;
     const scalar divergenceTolerance_;
+    const scalar divergenceDensity_;
     const label maxIterations_;
 
     //- Per particle: the factor alpha_i, and work arrays
@@ -115,6 +125,34 @@ class implicitSolver
 
 public:
 
+    //- A mean error above this (over rho0) is a diverged iteration
+    static constexpr scalar divergedError = 1e3;
+
+    //- The iteration of a solve, on any operators: from p (already
+    //  applied), until the mean error over rho0 is within tolerance (after
+    //  minIterations) or at maxIterations, or once it is not finite or
+    //  above divergedError (the caller stops the run). rate(drhodt) gives
+    //  Drho/Dt at the current velocities, apply(dp) adds the velocity
+    //  change of the pressure dp, error(i, drhodt_i) the predicted error;
+    //  dp and drhodt are work arrays. Returns the iterations used
+    template<class Rate, class Apply, class Error>
+    static label projectedJacobi
+    (
+        const scalarField& alpha,
+        const scalar invDt2,
+        const scalar rho0,
+        const scalar tolerance,
+        const label minIterations,
+        const label maxIterations,
+        const Rate& rate,
+        const Apply& apply,
+        const Error& error,
+        scalarField& p,
+        scalarField& dp,
+        scalarField& drhodt,
+        scalar& finalError
+    );
+
     //- The diagonal alpha_i (above) on a state's lists and pair
     //  gradients, walls included if there are any
     static void diagonal
@@ -145,5 +183,9 @@ public:
 };
 
 } // End namespace Foam
+
+#ifdef NoRepository
+    #include "implicitSolverTemplates.C"
+#endif
 
 #endif
