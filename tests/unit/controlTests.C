@@ -2,7 +2,9 @@
     Control: the minimum-cost assignment against brute force over every
     permutation on random small sets; the key-frame matching rule (split,
     merge: every node of both frames used); the path-line control's arc
-    length, speed and tangent on a straight path; bad control input.
+    length, speed and tangent on a straight path; bad control input; the
+    velocity constraint with and without keepForces, against the blend
+    written out with the kernel.
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
@@ -438,4 +440,63 @@ TEST(keyFrameControl, parcelsCoverTheVolumeAndTransportIt)
     EXPECT_NE(ioErrorOf([&]{ controlModel::New(dict("control { type keyFrame; parcels 10; edgeSpacing 0.5;" + frames + "}"), dir); })
               .find("cannot go with it"), std::string::npos);
     rmDir(dir);
+}
+
+
+TEST(controlModel, velocityConstraintKeepsTheLastKickOnRequest)
+{
+    // One control particle resting at the origin of a straight path
+    // (startTime 10: it has not set off), three fluid particles at 0,
+    // 0.5 h_c and 1.5 h_c from it; strength 2 holds the first fully
+    const scalar hc = 0.1, lastKick = 5e-4;
+    IStringStream ks("type wendlandC2;");
+    const autoPtr<sphKernel> kernel(sphKernel::New(dictionary(ks), 3));
+    const sphKernelTable W(*kernel);
+    for (const bool keep : {false, true})
+    {
+        autoPtr<controlModel> c = controlModel::New
+        (
+            dict
+            (
+                std::string("control { type pathLine; points ((0 0 0) (1 0 0));"
+                " speed 0.5; startTime 10; h 0.1; length fixed;"
+                " interpretation velocity; strength 2; keepForces ")
+              + (keep ? "yes" : "no") + "; }"
+            ),
+            fileName()
+        );
+        sphFluidState s;
+        s.setSize(3);
+        const scalar r0[3] = {0, 0.5*hc, 1.5*hc};
+        forAll(s.x, i)
+        {
+            s.x[i] = point(r0[i], 0, 0);
+            s.h[i] = 0.05;
+            s.id[i] = i;
+            s.U[i] = vector(0.2, -0.1*i, 0.3);
+            s.a[i] = vector(0, 100, -50*i);
+        }
+        c->initialise(s, 0, pointField());
+        c->move(0);
+        ASSERT_EQ(mag(c->velocities()[0]), 0);
+        cellGrid grid;
+        boundBox box(s.x);
+        box.inflate(1);
+        grid.reset(box, sphKernel::kappa*hc, Vector<label>(1, 1, 1));
+        s.permute(grid.sort(s.x));
+        s.listKappa = sphKernel::kappa;
+        const vectorField U0(s.U), a(s.a);
+        c->constrainVelocities(s, W, grid, lastKick);
+        forAll(s.x, i)
+        {
+            // The blend written out: s_i = min(1, 2 W(r)/W(0)), towards
+            // the resting control's 0 plus the kept kick
+            const scalar r = mag(s.x[i] - c->positions()[0]);
+            const scalar si = min(scalar(1), 2*kernel->W(r, hc)/kernel->W(0, hc));
+            const vector target = (keep ? lastKick : 0)*a[i];
+            const vector expected = U0[i] + si*(target - U0[i]);
+            EXPECT_LT(mag(s.U[i] - expected), 1e-9)
+                << "particle at r = " << r << " keepForces " << keep;
+        }
+    }
 }

@@ -754,7 +754,7 @@ void Foam::sphCloud::drift(const scalar dt)
 }
 
 
-void Foam::sphCloud::finishStep(const scalar dt)
+void Foam::sphCloud::finishStep(const scalar dt, const scalar lastKick)
 {
     if
     (
@@ -763,7 +763,7 @@ void Foam::sphCloud::finishStep(const scalar dt)
     )
     {
         // The step's last prepareAccelerations moved the control to t
-        timedControl([&]{ control_->constrainVelocities(state_, *W_, grid_); });
+        timedControl([&]{ control_->constrainVelocities(state_, *W_, grid_, lastKick); });
         if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }
 

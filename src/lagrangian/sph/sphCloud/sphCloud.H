@@ -300,8 +300,9 @@ public:
         void densityRate(scalarField& drhodt) const;
 
         //- The end of a step: control's velocity constraint, damping, the
-        //  particles stored at write times
-        void finishStep(const scalar dt);
+        //  particles stored at write times. lastKick: the time the step's
+        //  last kick gave s.a (leapfrog dt/2; 0 if s.a is not in U yet)
+        void finishStep(const scalar dt, const scalar lastKick);
 
         //- Velocity update v += dt a
         void kick(const scalar dt);

@@ -40,6 +40,7 @@ Foam::controlModel::controlModel(const dictionary& dict, const fileName&)
     strength_(dict.getOrDefault<scalar>("strength", 0)),
     coverage_(dict.getOrDefault<bool>("coverage", true)),
     coarse_(dict.getOrDefault<bool>("coarse", false)),
+    keepForces_(dict.getOrDefault<bool>("keepForces", false)),
     length_
     (
         lengthTypeNames.getOrDefault("length", dict, lengthType::contourDensity)
@@ -242,10 +243,12 @@ void Foam::controlModel::constrainVelocities
 (
     sphFluidState& s,
     const sphKernelTable& W,
-    const cellGrid& grid
+    const cellGrid& grid,
+    const scalar lastKick
 ) const
 {
     const label n = s.size();
+    const scalar k = keepForces_ ? lastKick : 0;
     scalarField wSum(n, Zero);
     vectorField wU(n, Zero);
     const weightLists& wl = weights(s, W, grid);
@@ -263,7 +266,7 @@ void Foam::controlModel::constrainVelocities
     {
         if (wSum[i] <= 0) continue;
         const scalar si = min(strength_*wSum[i], scalar(1));
-        const vector vbar = wU[i]/wSum[i];
+        const vector vbar = wU[i]/wSum[i] + k*s.a[i];
         s.U[i] += si*(vbar - (coarse_ ? tv()[i] : s.U[i]));
     }
 }

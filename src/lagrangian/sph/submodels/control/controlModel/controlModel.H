@@ -19,6 +19,12 @@ Description
       velocity (`interpretation velocity`), after each step:
         v_i <- (1 - s_i) v_i + s_i vbar_i,
         s_i = min(1, strength sum_c w_ic),  vbar_i = sum_c w_ic v_c / sum_c w_ic.
+      With `keepForces yes` the blend is towards vbar_i + k a_i, k the part
+      of the step's last acceleration the blend would otherwise wipe out
+      (leapfrog's closing half kick, dt/2; 0 for the implicit solvers,
+      whose pressure acts at the start of the next step): pressure still
+      pushes on fluid that the control holds fully, which otherwise only
+      the next step's opening half kick reaches.
     `coarse yes` puts the kernel-smoothed velocity (Shepard, over the
     fluid neighbours) in place of v_i in both, so control steers the coarse
     flow and the small-scale motion v_i - vsmooth_i survives.
@@ -53,6 +59,7 @@ Description
             attraction      20;         // alpha [m/s^2]
             velocityGain    10;         // beta [1/s]
             strength        0.5;        // velocity: s scale
+            keepForces      no;         // velocity: the blend keeps the last half kick
             coverage        yes;
             coarse          no;
             h               0.01;       // control kernel length
@@ -101,6 +108,7 @@ protected:
     const scalar strength_;
     const bool coverage_;
     const bool coarse_;
+    const bool keepForces_;
     const lengthType length_;
     const scalar epsilon_;
     const scalar stretch_;
@@ -220,12 +228,14 @@ public:
         virtual void addShapeAccelerations(sphFluidState&, const scalar) const
         {}
 
-        //- Velocity interpretation: blend s.U towards the control
+        //- Velocity interpretation: blend s.U towards the control (with
+        //  keepForces, towards the control's velocity + lastKick s.a)
         void constrainVelocities
         (
             sphFluidState& s,
             const sphKernelTable& W,
-            const cellGrid& grid
+            const cellGrid& grid,
+            const scalar lastKick
         ) const;
 };
 

@@ -276,7 +276,8 @@ void Foam::implicitSolver::step(const scalar dt)
     computeFactor();
     s.p = *pDensity_;
     if (pDivergence_) s.p += *pDivergence_;
-    cloud_.finishStep(dt);
+    // s.a holds the non-pressure accelerations of the kick, already in U
+    cloud_.finishStep(dt, 0);
 }
 
 
