@@ -486,14 +486,15 @@ TEST(controlModel, velocityConstraintKeepsTheLastKickOnRequest)
         s.permute(grid.sort(s.x));
         s.listKappa = sphKernel::kappa;
         const vectorField U0(s.U), a(s.a);
-        c->constrainVelocities(s, W, grid, lastKick);
+        const vector g(0, 0, -9.81);
+        c->constrainVelocities(s, W, grid, lastKick, g);
         forAll(s.x, i)
         {
             // The blend written out: s_i = min(1, 2 W(r)/W(0)), towards
-            // the resting control's 0 plus the kept kick
+            // the resting control's 0 plus the kept kick of all but gravity
             const scalar r = mag(s.x[i] - c->positions()[0]);
             const scalar si = min(scalar(1), 2*kernel->W(r, hc)/kernel->W(0, hc));
-            const vector target = (keep ? lastKick : 0)*a[i];
+            const vector target = (keep ? lastKick : 0)*(a[i] - g);
             const vector expected = U0[i] + si*(target - U0[i]);
             EXPECT_LT(mag(s.U[i] - expected), 1e-9)
                 << "particle at r = " << r << " keepForces " << keep;

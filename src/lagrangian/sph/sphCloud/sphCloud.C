@@ -763,7 +763,7 @@ void Foam::sphCloud::finishStep(const scalar dt, const scalar lastKick)
     )
     {
         // The step's last prepareAccelerations moved the control to t
-        timedControl([&]{ control_->constrainVelocities(state_, *W_, grid_, lastKick); });
+        timedControl([&]{ control_->constrainVelocities(state_, *W_, grid_, lastKick, g_); });
         if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }
 

@@ -244,7 +244,8 @@ void Foam::controlModel::constrainVelocities
     sphFluidState& s,
     const sphKernelTable& W,
     const cellGrid& grid,
-    const scalar lastKick
+    const scalar lastKick,
+    const vector& g
 ) const
 {
     const label n = s.size();
@@ -266,7 +267,7 @@ void Foam::controlModel::constrainVelocities
     {
         if (wSum[i] <= 0) continue;
         const scalar si = min(strength_*wSum[i], scalar(1));
-        const vector vbar = wU[i]/wSum[i] + k*s.a[i];
+        const vector vbar = wU[i]/wSum[i] + k*(s.a[i] - g);
         s.U[i] += si*(vbar - (coarse_ ? tv()[i] : s.U[i]));
     }
 }

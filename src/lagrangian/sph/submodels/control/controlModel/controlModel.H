@@ -19,12 +19,14 @@ Description
       velocity (`interpretation velocity`), after each step:
         v_i <- (1 - s_i) v_i + s_i vbar_i,
         s_i = min(1, strength sum_c w_ic),  vbar_i = sum_c w_ic v_c / sum_c w_ic.
-      With `keepForces yes` the blend is towards vbar_i + k a_i, k the part
-      of the step's last acceleration the blend would otherwise wipe out
-      (leapfrog's closing half kick, dt/2; 0 for the implicit solvers,
-      whose pressure acts at the start of the next step): pressure still
-      pushes on fluid that the control holds fully, which otherwise only
-      the next step's opening half kick reaches.
+      With `keepForces yes` the blend is towards vbar_i + k (a_i - g), k
+      the part of the step's last acceleration the blend would otherwise
+      wipe out (leapfrog's closing half kick, dt/2; 0 for the implicit
+      solvers, whose pressure acts at the start of the next step): the
+      fluid's own forces (pressure, viscosity) and the shape term still
+      push on fluid that the control holds fully, which otherwise only the
+      next step's opening half kick reaches; gravity does not, as the
+      control holds the fluid up like a mould.
     `coarse yes` puts the kernel-smoothed velocity (Shepard, over the
     fluid neighbours) in place of v_i in both, so control steers the coarse
     flow and the small-scale motion v_i - vsmooth_i survives.
@@ -229,13 +231,14 @@ public:
         {}
 
         //- Velocity interpretation: blend s.U towards the control (with
-        //  keepForces, towards the control's velocity + lastKick s.a)
+        //  keepForces, towards the control's velocity + lastKick (s.a - g))
         void constrainVelocities
         (
             sphFluidState& s,
             const sphKernelTable& W,
             const cellGrid& grid,
-            const scalar lastKick
+            const scalar lastKick,
+            const vector& g
         ) const;
 };
 
