@@ -34,6 +34,9 @@ public:
     explicit leapfrog(const dictionary& dict) : sphIntegrator(dict) {}
 
     virtual void step(sphStepper& stepper, const scalar dt) const;
+
+    //- The closing half kick
+    virtual scalar lastKick(const scalar dt) const { return 0.5*dt; }
 };
 
 } // End namespace sphIntegrators

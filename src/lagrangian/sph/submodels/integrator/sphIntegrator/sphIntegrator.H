@@ -52,6 +52,10 @@ public:
     //- Advance by dt
     virtual void step(sphStepper& stepper, const scalar dt) const = 0;
 
+    //- The time for which the step's last kick applied the final
+    //  accelerations (control's keepForces keeps that kick)
+    virtual scalar lastKick(const scalar dt) const = 0;
+
     const stepLimits& limits() const { return limits_; }
 };
 

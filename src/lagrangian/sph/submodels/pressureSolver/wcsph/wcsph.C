@@ -60,8 +60,7 @@ Foam::scalar Foam::pressureSolvers::wcsph::maxDeltaT() const
 void Foam::pressureSolvers::wcsph::step(const scalar dt)
 {
     integrator_->step(*this, dt);
-    // Leapfrog's closing half kick gave the last s.a
-    cloud_.finishStep(dt, 0.5*dt);
+    cloud_.finishStep(dt, integrator_->lastKick(dt));
 }
 
 
