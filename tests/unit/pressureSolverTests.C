@@ -13,7 +13,8 @@
     with the kernel's own gradient: a compressed lattice reaches the
     density tolerance, and a converging velocity field is made
     divergence-free to the divergence tolerance, each in the iterations
-    measured (with a margin), with p >= 0 and the errors checked here.
+    measured (with a margin), with p >= 0 and the errors checked here,
+    in both iteration forms (projected and monotone).
 \*---------------------------------------------------------------------------*/
 
 #include <gtest/gtest.h>
@@ -182,7 +183,9 @@ TEST(implicitSolverDiagonal, matchesTheMomentumAndContinuityEquations)
 }
 
 
-TEST(implicitSolverIteration, compressedLatticeReachesTheDensityTolerance)
+//- A lattice of 14 x 14 compressed 4 %: the iterations the solve takes to
+//  the density tolerance (its own mean and worst errors checked here)
+static label compressedLattice(const scalar relaxation, const bool monotone)
 {
     // 14 x 14 particles of 1.02 dx's mass on a dx lattice: 4 % compressed
     const label side = 14;
@@ -210,32 +213,34 @@ TEST(implicitSolverIteration, compressedLatticeReachesTheDensityTolerance)
         return Pair<scalar>(sum/s.size()/rho0, worst/rho0);
     };
     const Pair<scalar> before = meanCompression();
-    ASSERT_GT(before.first(), 20*tol) << "the lattice is not compressed";
+    EXPECT_GT(before.first(), 20*tol) << "the lattice is not compressed";
 
     scalarField p(s.size(), Zero), dp, drhodt;
     scalar finalError = 0;
     const label it = implicitSolver::projectedJacobi
     (
-        alpha, 1/(dt*dt), rho0, tol, 2, 100,
+        alpha, 1/(dt*dt), rho0, tol, 2, 100, relaxation, monotone,
         [&](scalarField& r) { op.rate(r); },
         [&](const scalarField& d) { op.apply(d); },
         error, p, dp, drhodt, finalError
     );
     const Pair<scalar> after = meanCompression();
-    Info<< "compressed lattice: mean compression " << before.first() << " -> "
+    Info<< "compressed lattice (" << (monotone ? "monotone" : "projected")
+        << "): mean compression " << before.first() << " -> "
         << after.first() << " (worst " << before.second() << " -> "
         << after.second() << ") in " << it << " iterations" << endl;
     EXPECT_LE(finalError, tol);
-    // Measured 25 iterations (mean 0.036 -> 4.3e-4, worst 0.051 -> 1.3e-3)
-    EXPECT_LE(it, 30);
     EXPECT_LE(after.first(), tol);
     // The worst particle too: the mean must not hide a compressed corner
     EXPECT_LT(after.second(), 10*tol);
     EXPECT_GE(min(p), 0);
+    return it;
 }
 
 
-TEST(implicitSolverIteration, convergingFlowIsMadeDivergenceFree)
+//- A converging flow on a 14 x 14 lattice: the iterations the solve takes
+//  to the divergence tolerance
+static label convergingFlow(const scalar relaxation, const bool monotone)
 {
     // A lattice at its own spacing, every particle moving toward the
     // centre at 0.5 m/s per 0.1 m: Drho/Dt > 0 everywhere
@@ -261,23 +266,51 @@ TEST(implicitSolverIteration, convergingFlowIsMadeDivergenceFree)
         return sum/s.size()/rho0;
     };
     const scalar before = meanDivergence();
-    ASSERT_GT(before, 5*tol) << "the flow does not converge";
+    EXPECT_GT(before, 5*tol) << "the flow does not converge";
 
     scalarField p(s.size(), Zero), dp, drhodt;
     scalar finalError = 0;
     const label it = implicitSolver::projectedJacobi
     (
-        alpha, 1/(dt*dt), rho0, tol, 1, 100,
+        alpha, 1/(dt*dt), rho0, tol, 1, 100, relaxation, monotone,
         [&](scalarField& r) { op.rate(r); },
         [&](const scalarField& d) { op.apply(d); },
         error, p, dp, drhodt, finalError
     );
     const scalar after = meanDivergence();
-    Info<< "converging flow: mean dt Drho/Dt/rho0 " << before << " -> " << after
+    Info<< "converging flow (" << (monotone ? "monotone" : "projected")
+        << "): mean dt Drho/Dt/rho0 " << before << " -> " << after
         << " in " << it << " iterations" << endl;
     EXPECT_LE(finalError, tol);
     EXPECT_LE(after, tol);
-    // Measured 11 iterations (0.0087 -> 9.3e-4)
-    EXPECT_LE(it, 15);
     EXPECT_GE(min(p), 0);
+    return it;
+}
+
+TEST(implicitSolverIteration, compressedLatticeReachesTheDensityTolerance)
+{
+    // Measured 25 iterations (mean 0.036 -> 4.3e-4, worst 0.051 -> 1.3e-3)
+    EXPECT_LE(compressedLattice(0.5, false), 30);
+}
+
+
+TEST(implicitSolverIteration, monotoneIterationCompressedLattice)
+{
+    // Relaxation 1, p only growing: measured 10 iterations (worst 0.0039
+    // after), the projected form's 25 out of reach
+    EXPECT_LE(compressedLattice(1, true), 13);
+}
+
+
+TEST(implicitSolverIteration, convergingFlowIsMadeDivergenceFree)
+{
+    // Measured 11 iterations (0.0087 -> 9.3e-4)
+    EXPECT_LE(convergingFlow(0.5, false), 15);
+}
+
+
+TEST(implicitSolverIteration, monotoneIterationConvergingFlow)
+{
+    // Measured 5 iterations (0.0087 -> 8.7e-4), against 11 projected
+    EXPECT_LE(convergingFlow(1, true), 7);
 }

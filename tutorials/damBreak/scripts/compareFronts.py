@@ -252,7 +252,8 @@ def write_readme(path, run_dir, tables):
              'T = t sqrt(2g/a); RMS errors in Z at the experiment\'s times (raw time',
              'origin, aligned so that Z = 1.44 at T = 1.19, and against the finest',
              'interFoam run). `sph` is WCSPH (the default solver), `dfsph` and `iisph`',
-             'the same case with `pressureSolver { type dfsph; }` or `iisph`. Wall seconds',
+             'the same case with `pressureSolver { type dfsph; }` or `iisph`, `-monotone`',
+             'with `iteration monotone` (the pressure only grows within a solve). Wall seconds',
              'are the solver\'s own (2 threads), writes included; iterations per step are',
              'the pressure solves\' (DFSPH: density and divergence together).',
              '']

@@ -3,6 +3,33 @@
 
 
 
+const Foam::Enum<Foam::implicitSolver::iterationForm>
+Foam::implicitSolver::iterationNames
+({
+    { iterationForm::projected, "projected" },
+    { iterationForm::monotone, "monotone" },
+});
+
+
+namespace
+{
+    // The keyword named in the error, which Enum's own message leaves out
+    Foam::implicitSolver::iterationForm readIteration(const Foam::dictionary& dict)
+    {
+        using namespace Foam;
+        const word w = dict.getOrDefault<word>("iteration", "projected");
+        if (!implicitSolver::iterationNames.found(w))
+        {
+            FatalIOErrorInFunction(dict)
+                << "iteration " << w << ": unknown (valid: "
+                << implicitSolver::iterationNames.sortedToc() << ")"
+                << exit(FatalIOError);
+        }
+        return implicitSolver::iterationNames[w];
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::implicitSolver::implicitSolver
@@ -21,6 +48,14 @@ Foam::implicitSolver::implicitSolver
     divergenceTolerance_(dict.getOrDefault<scalar>("divergenceTolerance", 1e-3)),
     divergenceDensity_(dict.getOrDefault<scalar>("divergenceDensity", 0.6)),
     maxIterations_(dict.getOrDefault<label>("maxIterations", 100)),
+    iteration_(readIteration(dict)),
+    relaxation_
+    (
+        dict.getOrDefault<scalar>
+        (
+            "relaxation", iteration_ == iterationForm::monotone ? 1 : 0.5
+        )
+    ),
     nSteps_(0),
     densityIterations_(0),
     divergenceIterations_(0),
@@ -40,6 +75,15 @@ Foam::implicitSolver::implicitSolver
             << " 1e-3: mean compression, mean dt Drho/Dt over rho0) and"
             << " maxIterations " << maxIterations_ << " at least 2"
             << " (default 100)" << exit(FatalIOError);
+    }
+    if (!(relaxation_ > 0 && relaxation_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "relaxation " << relaxation_ << " must be in (0, 1] (default"
+            << " 0.5 for iteration projected, 1 for monotone; at 0.7 the"
+            << " projected form hit its iteration cap in 21 of 400 steps of"
+            << " the a/40 dam break)"
+            << exit(FatalIOError);
     }
     if (!(divergenceDensity_ >= 0 && divergenceDensity_ < 1))
     {
@@ -181,6 +225,7 @@ Foam::label Foam::implicitSolver::solve
     const label it = projectedJacobi
     (
         alpha_, invDt2, rho0, tolerance, minIterations, maxIterations_,
+        relaxation_, iteration_ == iterationForm::monotone,
         [&](scalarField& rate) { cloud_.densityRate(rate); },
         [&](const scalarField& dp) { applyPressure(dp, dt); },
         error, p, dp_, drhodt_, finalError
@@ -289,6 +334,8 @@ void Foam::implicitSolver::describe(Ostream& os) const
         os  << ", divergenceTolerance " << divergenceTolerance_;
     }
     os  << ", maxIterations " << maxIterations_
+        << ", iteration " << iterationNames[iteration_]
+        << ", relaxation " << relaxation_
         << ", CFL " << limits_.CFL() << endl;
 }
 

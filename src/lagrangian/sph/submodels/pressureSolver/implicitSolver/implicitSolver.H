@@ -17,9 +17,13 @@ Description
     masses; IISPH's a_ii, Ihmsen et al. 2014, is the same sum once its
     d_ii and d_ji are written out): the predicted error e_i
     (rho_i + dt Drho_i/Dt - rho0, or dt Drho_i/Dt for the divergence)
-    changes p_i by e_i alpha_i/(2 dt^2), kept p_i >= 0 (projected Jacobi
-    relaxed by half: where p_i > 0 the error counts both ways, so too much
-    pressure relaxes; elsewhere only compression), and v += dt a_p(dp)
+    changes p_i by omega e_i alpha_i/dt^2, kept p_i >= 0. `iteration
+    projected` (default, omega 0.5): where p_i > 0 the error counts both
+    ways, so too much pressure relaxes; elsewhere only compression.
+    `iteration monotone` (omega 1, SPlisHSPlasH's DFSPH): only compression
+    counts, so p only grows within a solve: about half the iterations and
+    a fifth of the peak compression in a dam break, but a column at rest
+    keeps a few per cent too much pressure. Then v += dt a_p(dp)
     with the cloud's pressure pass (the kernels and wall terms WCSPH uses;
     adami2012's wall pressure is extrapolated from dp without the
     body-force term). Applying dp and summing the density rate again is
@@ -46,6 +50,8 @@ Description
             divergenceTolerance 1e-3;   // dfsph: mean dt Drho/Dt/rho0 after its divergence solve
             divergenceDensity   0.6;    // dfsph: below this rho/rho0, no divergence solve
             maxIterations       100;    // each solve's cap
+            iteration           projected; // or monotone
+            relaxation          0.5;    // omega; default 0.5 projected, 1 monotone
             CFL                 0.4;    // flow CFL h/|v|max (forceFactor, viscousFactor as stepLimits)
             c0                  20;     // only with artificial viscosity (its alpha c0 mu term)
         }
@@ -68,6 +74,7 @@ SourceFiles
 #include "sphKernelTable.H"
 #include "scalarField.H"
 #include "vectorField.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -76,6 +83,14 @@ class implicitSolver
 :
     public pressureSolver
 {
+public:
+
+    //- How a solve's iteration treats a particle that is not compressed
+    enum class iterationForm { projected, monotone };
+    static const Enum<iterationForm> iterationNames;
+
+private:
+
     //- The model's name (messages) and whether it solves for a
     //  divergence-free velocity before the density solve
     const word name_;
@@ -86,6 +101,8 @@ class implicitSolver
     const scalar divergenceTolerance_;
     const scalar divergenceDensity_;
     const label maxIterations_;
+    const iterationForm iteration_;
+    const scalar relaxation_;
 
     //- Per particle: the factor alpha_i, and work arrays
     scalarField alpha_;
@@ -134,7 +151,8 @@ public:
     //  above divergedError (the caller stops the run). rate(drhodt) gives
     //  Drho/Dt at the current velocities, apply(dp) adds the velocity
     //  change of the pressure dp, error(i, drhodt_i) the predicted error;
-    //  dp and drhodt are work arrays. Returns the iterations used
+    //  relaxation is omega, monotone the iteration form (above); dp and
+    //  drhodt are work arrays. Returns the iterations used
     template<class Rate, class Apply, class Error>
     static label projectedJacobi
     (
@@ -144,6 +162,8 @@ public:
         const scalar tolerance,
         const label minIterations,
         const label maxIterations,
+        const scalar relaxation,
+        const bool monotone,
         const Rate& rate,
         const Apply& apply,
         const Error& error,

@@ -11,6 +11,8 @@ Foam::label Foam::implicitSolver::projectedJacobi
     const scalar tolerance,
     const label minIterations,
     const label maxIterations,
+    const scalar relaxation,
+    const bool monotone,
     const Rate& rate,
     const Apply& apply,
     const Error& error,
@@ -25,9 +27,10 @@ Foam::label Foam::implicitSolver::projectedJacobi
 
     // Projected Jacobi on p >= 0, e <= 0, p e = 0: where the fluid is
     // under pressure its error is signed, so a pressure that pushed too
-    // hard relaxes; where it is not, only compression counts. Relaxed by
-    // half (as IISPH): the factor is the diagonal alone, and at 0.7 the
-    // a/40 dam break already hit the iteration cap in 21 of 400 steps
+    // hard relaxes; where it is not, only compression counts. Monotone:
+    // only compression counts anywhere, so p only grows within a solve
+    // (SPlisHSPlasH's DFSPH), which stays bounded at relaxation 1 where
+    // the signed form needs 0.5
     label it = 0;
     for (;; ++it)
     {
@@ -37,9 +40,12 @@ Foam::label Foam::implicitSolver::projectedJacobi
         for (label i = 0; i < n; ++i)
         {
             const scalar e = error(i, drhodt[i]);
-            const scalar pNew = max(p[i] + 0.5*e*alpha[i]*invDt2, scalar(0));
+            const scalar e0 = max(e, scalar(0));
+            const scalar signedE = monotone ? e0 : e;
+            const scalar pNew =
+                max(p[i] + relaxation*signedE*alpha[i]*invDt2, scalar(0));
             dp[i] = pNew - p[i];
-            sumE += p[i] > 0 ? mag(e) : max(e, scalar(0));
+            sumE += p[i] > 0 && !monotone ? mag(e) : e0;
         }
         finalError = sumE/max(n, 1)/rho0;
         if (!std::isfinite(finalError) || finalError > divergedError)
