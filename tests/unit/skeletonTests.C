@@ -173,7 +173,10 @@ TEST_F(skeletonShapes, insidePlacementPutsEveryNodeInTheSolid)
         }
         Info<< "    " << shape.c_str() << ": " << outside << " of " << c.size()
             << " centroids outside the solid, " << moved << " nodes moved" << endl;
-        if (shape == "torusFlat") EXPECT_EQ(outside, c.size());
+        if (shape == "torusFlat")
+        {
+            EXPECT_EQ(outside, c.size());
+        }
     }
 }
 

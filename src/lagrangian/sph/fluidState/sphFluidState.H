@@ -15,6 +15,7 @@ Description
 
 #include "pointField.H"
 #include "scalarField.H"
+#include "vectorField.H"
 #include "labelList.H"
 #include "DynamicList.H"
 #include "HashTable.H"
@@ -83,6 +84,10 @@ public:
         //  gives them (Adami et al. 2012)
         scalarField pb;
         scalarField rhob;
+
+        //- The wall's own velocity at each boundary particle: the no-slip
+        //  condition's u_w (the walls rest today: zero, sized with xb)
+        vectorField Uw;
 
 
     label size() const { return x.size(); }

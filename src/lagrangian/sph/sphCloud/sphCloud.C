@@ -109,6 +109,14 @@ Foam::sphCloud::sphCloud
     viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
     for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
     boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
+    if (boundary_->noSlip() && !viscous_.laminar())
+    {
+        FatalIOErrorInFunction(dict_.subDict("boundary"))
+            << "slip noSlip: the walls hold the fluid through the laminar"
+            << " viscous term, and viscosity has no laminar model (add"
+            << " viscosity { laminar { type laminar; nu 1e-6; } } or use"
+            << " slip freeSlip)" << exit(FatalIOError);
+    }
     smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
     control_ = controlModel::New(dict_, mesh.time().path()/mesh.time().constant()/"triSurface");
     const scalar restitution = dict_.getOrDefault<scalar>("wallRestitution", 0);
@@ -654,6 +662,10 @@ void Foam::sphCloud::accelerations(const bool pressure)
     else
     {
         addPairAccelerations<false>(viscous_, state_.a);
+    }
+    if (boundary_->active())
+    {
+        boundary_->addViscousAcceleration(state_, *W_, viscous_, rho0_, state_.a);
     }
     if
     (

@@ -116,3 +116,30 @@ void Foam::boundaryModels::adami2012::addAcceleration
         }
     );
 }
+
+
+void Foam::boundaryModels::adami2012::dummyVelocity
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    vectorField& Ub
+) const
+{
+    const label nb = s.xb.size();
+    Ub.setSize(nb);
+    #pragma omp parallel for schedule(static)
+    for (label b = 0; b < nb; ++b)
+    {
+        scalar sumW = 0;
+        vector sumU(Zero);
+        for (label k = bStart_[b]; k < bStart_[b + 1]; ++k)
+        {
+            const label f = bFluid_[k];
+            const scalar w = W.W(mag(s.xb[b] - s.x[f]), s.h[f], s.hb[b]);
+            sumW += w;
+            sumU += w*s.U[f];
+        }
+        // No fluid in reach: no pair uses it; the wall's own velocity
+        Ub[b] = sumW > 0 ? 2*s.Uw[b] - sumU/sumW : s.Uw[b];
+    }
+}

@@ -10,9 +10,13 @@ Description
         p_b = (sum_f p_f W_bf + g . sum_f rho_f (x_b - x_f) W_bf) / sum_f W_bf,
     their density follows from the equation of state, and they enter the
     density sum with the fluid's lattice mass and the pressure force in
-    the cloud's symmetric form. Exact hydrostatics at walls; free-slip.
+    the cloud's symmetric form. Exact hydrostatics at walls. With `slip
+    noSlip` the dummy particles carry 2 u_w - sum_f v_f W_bf/sum_f W_bf
+    into the viscous term (their eq. 22-23: the fluid's velocity mirrored
+    about the wall's).
 
-    Dictionary: spacing (default: the fluid spacing).
+    Dictionary: spacing (default: the fluid spacing), slip (default
+    freeSlip; boundaryParticleModel).
 
 SourceFiles
     adami2012.C
@@ -37,6 +41,13 @@ class adami2012
     //- Fluid neighbours of each boundary particle (the transposed wallNbr)
     mutable labelList bStart_;
     mutable labelList bFluid_;
+
+    virtual void dummyVelocity
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        vectorField& Ub
+    ) const;
 
 public:
 

@@ -8,7 +8,11 @@ Description
         psi_b  = rho0 / sum_k W(x_b - x_k)        (k: boundary particles)
         rho_i += sum_b psi_b W_ib
         a_i   -= sum_b psi_b p_i/rho_i^2 grad W_ib
-    so unevenly sampled walls still push back evenly. Walls are free-slip.
+    so unevenly sampled walls still push back evenly. Free-slip, or with
+    `slip noSlip` a viscous force with the boundary particles (psi_b for
+    m_b, rho0 for rho_b, the wall's own velocity for v_b:
+    boundaryParticleModel), as Akinci et al. couple friction through the
+    same particles.
 
     One layer with Akinci's psi stands for a whole kernel's worth of fluid:
     a lattice particle half a spacing from the wall would start 50 %
@@ -17,7 +21,8 @@ Description
     lattice by a flat wall (restCalibration, computed from the kernel), or
     by psiFactor if the dictionary gives one.
 
-    Dictionary: spacing (default: the fluid particle spacing), psiFactor.
+    Dictionary: spacing (default: the fluid particle spacing), psiFactor,
+    slip (default freeSlip).
 
 SourceFiles
     akinci2012.C
@@ -39,6 +44,17 @@ class akinci2012
     public boundaryParticleModel
 {
     const scalar psiFactor_;
+
+    //- The particles lie on the wall: they move with it
+    virtual void dummyVelocity
+    (
+        const sphFluidState& s,
+        const sphKernelTable&,
+        vectorField& Ub
+    ) const
+    {
+        Ub = s.Uw;
+    }
 
 public:
 

@@ -24,6 +24,7 @@ SourceFiles
 #include "sphFluidState.H"
 #include "sphKernelTable.H"
 #include "equationOfState.H"
+#include "viscousCoeffs.H"
 
 namespace Foam
 {
@@ -55,6 +56,9 @@ public:
 
     //- False for `none`: the cloud then skips every boundary call
     virtual bool active() const { return true; }
+
+    //- Whether the walls hold the fluid by viscosity (slip noSlip)
+    virtual bool noSlip() const { return false; }
 
     //- Create the boundary particles in s (xb, hb, mb)
     virtual void initialise
@@ -148,6 +152,18 @@ public:
         const sphKernelTable& W,
         vectorField& a
     ) const = 0;
+
+    //- Add the walls' viscous force (laminar viscosity, no-slip walls);
+    //  nothing by default: free slip
+    virtual void addViscousAcceleration
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const viscousCoeffs& v,
+        const scalar rho0,
+        vectorField& a
+    ) const
+    {}
 };
 
 } // End namespace Foam

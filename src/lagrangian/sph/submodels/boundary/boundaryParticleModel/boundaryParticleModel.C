@@ -1,6 +1,16 @@
 #include "boundaryParticleModel.H"
+#include "readEnum.H"
 #include "wallSampler.H"
 #include "machineMemory.H"
+
+const Foam::Enum<Foam::boundaryParticleModel::slipCondition>
+Foam::boundaryParticleModel::slipNames
+({
+    { slipCondition::freeSlip, "freeSlip" },
+    { slipCondition::noSlip, "noSlip" },
+});
+
+
 
 Foam::boundaryParticleModel::boundaryParticleModel
 (
@@ -11,7 +21,8 @@ Foam::boundaryParticleModel::boundaryParticleModel
     boundaryModel(dict, mesh),
     mesh_(mesh),
     dict_(dict),
-    spacing_(dict.getOrDefault<scalar>("spacing", 0))
+    spacing_(dict.getOrDefault<scalar>("spacing", 0)),
+    slip_(readEnum(slipNames, "slip", dict, slipCondition::freeSlip))
 {
     if (spacing_ < 0)
     {
@@ -62,6 +73,7 @@ void Foam::boundaryParticleModel::setParticles
     grid_.reset(mesh_.bounds(), s.listKappa*h, mesh_.solutionD());
     s.xb = pointField(xb, grid_.sort(xb));
     s.hb.setSize(s.xb.size(), h);
+    s.Uw.setSize(s.xb.size(), Zero);
 }
 
 
@@ -70,4 +82,35 @@ void Foam::boundaryParticleModel::findNeighbours(sphFluidState& s) const
     // Particles behind the walls fall in the grid's edge cells (the grid
     // box is the mesh), which the fluid next to the wall still scans
     grid_.neighbours(s.x, s.h, s.xb, s.hb, s.listKappa, false, s.wallNbr);
+}
+
+
+void Foam::boundaryParticleModel::addViscousAcceleration
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    const viscousCoeffs& v,
+    const scalar rho0,
+    vectorField& a
+) const
+{
+    if (slip_ != slipCondition::noSlip) return;
+    dummyVelocity(s, W, Ub_);
+    const bool ownDensity = s.rhob.size() == s.xb.size();
+    addWallSums
+    (
+        s, a,
+        [&](label i, label b, const vector& rib, scalar r, scalar hi, scalar hb)
+        {
+            const scalar rhoB = ownDensity ? s.rhob[b] : rho0;
+            return
+                s.mb[b]
+               *v.laminarFactor
+                (
+                    r*r, 0.5*(hi + hb), W.dWdr(r, hi, hb)/r,
+                    1/s.rho[i] + 1/rhoB
+                )
+               *(s.U[i] - Ub_[b]);
+        }
+    );
 }

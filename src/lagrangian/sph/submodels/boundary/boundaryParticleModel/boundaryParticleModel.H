@@ -7,8 +7,20 @@ Description
     `spacing` keyword (default: the fluid spacing), placing the particles
     (sorted on their own grid, h = the fluid's largest), a memory estimate
     before they are sampled, and finding the
-    fluid's wall neighbours. akinci2012 and adami2012 differ only in where
-    the particles go and how they push.
+    fluid's wall neighbours, and the slip condition:
+        slip    freeSlip;   // or noSlip
+    freeSlip (default: every case before the keyword ran so, and at
+    water's viscosity the wall's shear layer is far thinner than a
+    particle) leaves the walls out of the viscous term. noSlip adds the
+    laminar (Morris) term with each boundary particle,
+        a_i += m_b nu (1/rho_i + 1/rho_b) (r_ib . grad W_ib)/(r_ib^2 + 0.01 h^2) (v_i - v_b),
+    v_b the model's dummyVelocity (adami2012: the fluid's velocity
+    extrapolated to the dummy particle and mirrored about the wall's,
+    2 u_w - sum_f v_f W_bf/sum_f W_bf, Adami, Hu & Adams 2012; akinci2012:
+    the wall's own, the particles lying on the wall), rho_b its density
+    (rho0 where the model has none). It needs laminar viscosity.
+    akinci2012 and adami2012 differ only in where the particles go and
+    how they push.
 
 SourceFiles
     boundaryParticleModel.C
@@ -20,6 +32,7 @@ SourceFiles
 
 #include "boundaryModel.H"
 #include "cellGrid.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -28,12 +41,29 @@ class boundaryParticleModel
 :
     public boundaryModel
 {
+public:
+
+    enum class slipCondition { freeSlip, noSlip };
+    static const Enum<slipCondition> slipNames;
+
 protected:
 
     const polyMesh& mesh_;
     const dictionary dict_;
     const scalar spacing_;
+    const slipCondition slip_;
     cellGrid grid_;
+
+    //- The boundary particles' velocities in the viscous term (work array)
+    mutable vectorField Ub_;
+
+    //- v_b of each boundary particle for the no-slip viscous term
+    virtual void dummyVelocity
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        vectorField& Ub
+    ) const = 0;
 
     //- The boundary spacing: the dictionary's or the fluid's
     scalar spacing(const scalar fluidSpacing) const
@@ -54,6 +84,17 @@ public:
     boundaryParticleModel(const dictionary& dict, const polyMesh& mesh);
 
     virtual void findNeighbours(sphFluidState& s) const;
+
+    virtual bool noSlip() const { return slip_ == slipCondition::noSlip; }
+
+    virtual void addViscousAcceleration
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const viscousCoeffs& v,
+        const scalar rho0,
+        vectorField& a
+    ) const;
 };
 
 } // End namespace Foam

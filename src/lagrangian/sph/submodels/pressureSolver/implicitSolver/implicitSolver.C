@@ -1,4 +1,5 @@
 #include "implicitSolver.H"
+#include "readEnum.H"
 #include "sphCloud.H"
 
 
@@ -10,24 +11,6 @@ Foam::implicitSolver::iterationNames
     { iterationForm::monotone, "monotone" },
 });
 
-
-namespace
-{
-    // The keyword named in the error, which Enum's own message leaves out
-    Foam::implicitSolver::iterationForm readIteration(const Foam::dictionary& dict)
-    {
-        using namespace Foam;
-        const word w = dict.getOrDefault<word>("iteration", "projected");
-        if (!implicitSolver::iterationNames.found(w))
-        {
-            FatalIOErrorInFunction(dict)
-                << "iteration " << w << ": unknown (valid: "
-                << implicitSolver::iterationNames.sortedToc() << ")"
-                << exit(FatalIOError);
-        }
-        return implicitSolver::iterationNames[w];
-    }
-}
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -48,7 +31,7 @@ Foam::implicitSolver::implicitSolver
     divergenceTolerance_(dict.getOrDefault<scalar>("divergenceTolerance", 1e-3)),
     divergenceDensity_(dict.getOrDefault<scalar>("divergenceDensity", 0.6)),
     maxIterations_(dict.getOrDefault<label>("maxIterations", 100)),
-    iteration_(readIteration(dict)),
+    iteration_(readEnum(iterationNames, "iteration", dict, iterationForm::projected)),
     relaxation_
     (
         dict.getOrDefault<scalar>
