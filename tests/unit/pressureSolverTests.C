@@ -22,32 +22,12 @@
 #include "cellGrid.H"
 #include "sphKernel.H"
 #include "IStringStream.H"
+#include "testLattice.H"
 
 using namespace Foam;
 
 namespace
 {
-
-//- Lists and pair gradients as the cloud keeps them: (dW/dr)/r per pair
-void buildLists(sphFluidState& s, const sphKernelTable& W, const scalar h)
-{
-    cellGrid grid;
-    boundBox box(s.x);
-    box.inflate(0.1);
-    grid.reset(box, sphKernel::kappa*h, Vector<label>(1, 1, -1));
-    s.permute(grid.sort(s.x));
-    grid.pairs(s.x, s.h, sphKernel::kappa, s.fluidNbr);
-    s.gradW.setSize(s.fluidNbr.nPairs());
-    for (label i = 0; i < s.size(); ++i)
-    {
-        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
-        {
-            const scalar r = mag(s.x[i] - s.x[s.fluidNbr[k]]);
-            s.gradW[k] = W.dWdr(r, h, h)/r;
-        }
-    }
-}
-
 
 //- A side x side 2D lattice of spacing dx, masses rho0 D^2 (D >= dx
 //  compresses it), densities summed here, at rest
@@ -57,23 +37,12 @@ sphFluidState lattice
     const sphKernel& kernel, const sphKernelTable& W
 )
 {
-    sphFluidState s;
-    s.nDim = 2;
-    s.setSize(side*side);
-    forAll(s.x, i)
-    {
-        s.x[i] = point((i % side)*dx, (i/side)*dx, 0);
-        s.U[i] = Zero;
-        s.h[i] = h;
-        s.m[i] = 1000*D*D;
-        s.id[i] = i;
-    }
+    sphFluidState s = squareLattice(side, dx, 1000*D*D, h, W);
     forAll(s.x, i)
     {
         s.rho[i] = 0;
         forAll(s.x, j) s.rho[i] += s.m[j]*kernel.W(mag(s.x[i] - s.x[j]), h);
     }
-    buildLists(s, W, h);
     return s;
 }
 

@@ -3,14 +3,17 @@
 
 Usage: checkHydrostatic.py CASE [--max-p-error E] [--max-rms-error E]
                                [--max-density-error E] [--max-mean-density-error E]
+                               [--max-noise E] [--min-noise E]
 
 H is the free surface of the initial column (top particle + dx/2); p(y) is
 compared over the particles below the top two layers (where the summation
 density is deficient by construction). Errors are relative to rho0 g H:
 the profile error is the largest deviation of the mean pressure in
 horizontal bins two spacings high (the p(y) curve), the RMS error is over
-single particles (it includes the particle noise of WCSPH).
-Exits 1 if a bound given on the command line is exceeded.
+single particles (it includes the particle noise of WCSPH); the noise is
+the particles' RMS about their own least-squares line p(y), whatever its
+slope. Exits 1 if a bound given on the command line is exceeded (or, for
+a run that must be noisy, the noise is below --min-noise).
 """
 import argparse
 import os
@@ -28,6 +31,8 @@ ap.add_argument('--max-p-error', type=float)
 ap.add_argument('--max-rms-error', type=float)
 ap.add_argument('--max-density-error', type=float)
 ap.add_argument('--max-mean-density-error', type=float)
+ap.add_argument('--max-noise', type=float)
+ap.add_argument('--min-noise', type=float)
 ap.add_argument('--rho0', type=float, default=1000)
 ap.add_argument('--g', type=float, default=9.81)
 args = ap.parse_args()
@@ -53,11 +58,14 @@ edges = np.arange(0, H - 2 * dx + 1e-12, 2 * dx)
 bins = np.digitize(x[inner, 1], edges)
 dev = (p - exact)[inner] / scale
 profile = np.array([abs(dev[bins == b].mean()) for b in np.unique(bins)])
+fit = np.polyfit(x[inner, 1], p[inner], 1)
+noise = np.sqrt(np.mean((p[inner] - np.polyval(fit, x[inner, 1]))**2)) / scale
 ke = [0.5 * (cloud(d, 'mass') * (cloud(d, 'U')**2).sum(axis=1)).sum() for _, d in times[1:]]
 
 print(f'hydrostatic: t = {t:g} s, {len(x)} particles (initially {len(x0)}), H = {H:.4f} m')
 print(f'  p(y) profile error (bins of 2 dx)     = {profile.max():.4f}')
 print(f'  particle pressure error: RMS {rmsErr:.4f}, max {pErr.max():.4f}  (of rho0 g H)')
+print(f'  pressure noise about p(y)\'s own line  = {noise:.4f}  (its slope {-fit[0] / (args.rho0 * args.g):.3f} rho0 g)')
 print(f'  max |rho/rho0 - 1| (inner)           = {rhoErr:.5f}')
 print(f'  mean |rho/rho0 - 1| (inner)          = {rhoMean:.5f}')
 print(f'  mass: initial {m0.sum():.12g}, final {m.sum():.12g}, equal: {m0.sum() == m.sum()}')
@@ -87,6 +95,10 @@ if args.max_density_error is not None and rhoErr > args.max_density_error:
     fail.append(f'density error {rhoErr:.5f} > {args.max_density_error}')
 if args.max_mean_density_error is not None and rhoMean > args.max_mean_density_error:
     fail.append(f'mean density error {rhoMean:.5f} > {args.max_mean_density_error}')
+if args.max_noise is not None and noise > args.max_noise:
+    fail.append(f'pressure noise {noise:.4f} > {args.max_noise}')
+if args.min_noise is not None and noise < args.min_noise:
+    fail.append(f'pressure noise {noise:.4f} < {args.min_noise} (this run must be noisy)')
 if fail:
     print('FAILED: ' + '; '.join(fail))
     sys.exit(1)

@@ -60,6 +60,13 @@ Foam::sphCloud::sphCloud
     (
         densityNames.getOrDefault("density", dict_, densityForm::summation)
     ),
+    densityDiffusion_
+    (
+        densityDiffusionModel::New
+        (
+            dict_.subOrEmptyDict("densityDiffusion"), dict_
+        )
+    ),
     neighbourSkin_(dict_.getOrDefault<scalar>("neighbourSkin", 0.1)),
     eulerianOutput_(dict_.getOrDefault<bool>("eulerianOutput", false)),
     dampingEndTime_(0),
@@ -68,6 +75,14 @@ Foam::sphCloud::sphCloud
     nListBuilds_(0),
     controlSeconds_(0)
 {
+    if (densityDiffusion_->active() && density_ != densityForm::continuity)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "densityDiffusion " << densityDiffusion_->type() << " acts on"
+            << " the continuity equation: give density continuity, or"
+            << " densityDiffusion { type none; } with density summation"
+            << exit(FatalIOError);
+    }
     if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
     {
         FatalIOErrorInFunction(dict_)
@@ -740,6 +755,10 @@ void Foam::sphCloud::integrateDensity(const scalar dt)
     const label n = state_.size();
     scalarField drhodt;
     densityRate(drhodt);
+    if (densityDiffusion_->active())
+    {
+        densityDiffusion_->addRate(state_, g_, drhodt);
+    }
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i) state_.rho[i] += dt*drhodt[i];
 }

@@ -49,6 +49,7 @@ SourceFiles
 #include "equationOfState.H"
 #include "viscosityModel.H"
 #include "boundaryModel.H"
+#include "densityDiffusionModel.H"
 #include "smoothingLengthModel.H"
 #include "controlModel.H"
 #include "clockValue.H"
@@ -110,6 +111,9 @@ private:
 
     pressureGradientForm pressureGradient_;
     densityForm density_;
+
+    //- delta-SPH diffusion in the continuity equation (`none` by default)
+    autoPtr<densityDiffusionModel> densityDiffusion_;
 
     //- Verlet skin: the neighbour lists reach (1 + skin) times the kernel
     //  support and are rebuilt only when motion and growth of h could have
@@ -196,7 +200,8 @@ private:
             scalarField* dRhodh = nullptr
         );
 
-        //- Continuity: rho += dt sum_j m_j v_ij . grad W_ij (+ walls)
+        //- Continuity: rho += dt (sum_j m_j v_ij . grad W_ij + walls +
+        //  density diffusion)
         void integrateDensity(const scalar dt);
 
         //- Cell containing p, -1 if outside the mesh

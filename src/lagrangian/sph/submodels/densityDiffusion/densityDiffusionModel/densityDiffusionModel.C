@@ -1,0 +1,118 @@
+#include "densityDiffusionModel.H"
+#include "selectModel.H"
+#include "tensor.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(densityDiffusionModel, 0);
+    defineRunTimeSelectionTable(densityDiffusionModel, dictionary);
+}
+
+
+Foam::densityDiffusionModel::densityDiffusionModel
+(
+    const dictionary& dict,
+    const dictionary& eosDict
+)
+:
+    delta_(dict.getOrDefault<scalar>("delta", 0.1))
+{
+    if (delta_ <= 0 || delta_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "delta " << delta_ << " is out of range (0, 1] (0.1 in"
+            << " Molteni & Colagrossi 2009 and after)" << exit(FatalIOError);
+    }
+    if (!eosDict.empty())
+    {
+        eos_ = equationOfState::New(eosDict);
+    }
+}
+
+
+Foam::autoPtr<Foam::densityDiffusionModel> Foam::densityDiffusionModel::New
+(
+    const dictionary& dict,
+    const dictionary& cloudDict
+)
+{
+    dictionary d(dict);
+    if (!d.found("type")) d.add("type", word("none"));
+    const dictionary& eosDict =
+        d.get<word>("type") == "none"
+      ? dictionary::null
+      : cloudDict.subDict("equationOfState");
+    return selectModel<densityDiffusionModel>(d, "densityDiffusion", eosDict);
+}
+
+
+void Foam::densityDiffusionModel::renormalisedGradient
+(
+    const sphFluidState& s,
+    vectorField& G
+) const
+{
+    const label n = s.size();
+    G.setSize(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        tensor M(Zero);
+        vector b(Zero);
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const label j = s.fluidNbr[k];
+            const vector xij = s.x[i] - s.x[j];
+            const scalar Vj = s.m[j]/s.rho[j];
+            // grad_i W_ij = gradW x_ij, so grad_i W_ij x_ji = -gradW x_ij x_ij
+            M -= Vj*s.gradW[k]*(xij*xij);
+            b += Vj*(s.rho[j] - s.rho[i])*s.gradW[k]*xij;
+        }
+        if (s.emptyDir >= 0)
+        {
+            M(s.emptyDir, s.emptyDir) = 1;
+        }
+        // A particle with too few neighbours (a spray droplet) has no
+        // usable gradient: it diffuses as molteni
+        G[i] = mag(det(M)) > 1e-2 ? (inv(M) & b) : vector::zero;
+    }
+}
+
+
+void Foam::densityDiffusionModel::addPairTerms
+(
+    const sphFluidState& s,
+    const vector& g,
+    const vectorField& G,
+    const bool hydrostatic,
+    scalarField& drhodt
+) const
+{
+    const label n = s.size();
+    const scalar c0 = eos_->c0();
+    const scalar rho0 = eos_->rho0();
+    const bool gradient = G.size() == n;
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar sum = 0;
+        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
+        {
+            const label j = s.fluidNbr[k];
+            const vector xij = s.x[i] - s.x[j];
+            scalar drho = s.rho[j] - s.rho[i];
+            if (hydrostatic)
+            {
+                drho -= eos_->density(-rho0*(g & xij)) - rho0;
+            }
+            // psi_ij . grad_i W_ij with grad_i W_ij = gradW x_ij, x_ji = -x_ij
+            scalar psiGradW = -2*drho*s.gradW[k];
+            if (gradient)
+            {
+                psiGradW -= s.gradW[k]*((G[i] + G[j]) & xij);
+            }
+            sum += 0.5*(s.h[i] + s.h[j])*s.m[j]/s.rho[j]*psiGradW;
+        }
+        drhodt[i] += delta_*c0*sum;
+    }
+}

@@ -1,0 +1,12 @@
+#include "noDensityDiffusion.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace densityDiffusionModels
+{
+    defineTypeNameAndDebug(none, 0);
+    addToRunTimeSelectionTable(densityDiffusionModel, none, dictionary);
+}
+}
+
