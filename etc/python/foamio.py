@@ -4,6 +4,7 @@ time_dirs(case)               numeric time directories, sorted
 read_internal_field(path)     internalField of a vol field
 read_positions(path)          (n, 3) particle positions (old ascii format)
 read_cloud_field(path)        an ascii IOField of a cloud (scalars/vectors)
+read_probes(case, field)      postProcessing/probes/*/field, SPH or OpenFOAM's own
 write_csv(path, rows, cols)   the scripts' result tables
 """
 import csv
@@ -119,6 +120,40 @@ def cloud_difference(case_a, case_b, time, cloud='sph'):
     if na != nb:
         return na, nb, float('inf'), float('inf')
     return na, nb, np.abs(xa - xb).max(), np.abs(ua - ub).max()
+
+
+def read_probes(case, field, name='probes'):
+    """(locations (k, 3), times (n,), values (n, k) or (n, k, 3)) of
+    postProcessing/<name>/<start time>/<field> as OpenFOAM's probes and
+    sphFoam's cloudProbes write it; the start-time directories (restarts)
+    joined in time order, a later one taking over from its start."""
+    base = os.path.join(case, 'postProcessing', name)
+    locations, times, values = None, [], []
+    for _, d in time_dirs(base):
+        path = os.path.join(d, field)
+        if not os.path.isfile(path):
+            continue
+        locs, rows = [], []
+        for line in open(path):
+            if line.startswith('# Probe') and '(' in line:
+                locs.append([float(v) for v in re.findall(FLOAT, line.split('(', 1)[1])])
+            elif line.strip() and not line.startswith('#'):
+                nums = [float(v) for v in re.findall(FLOAT, line)]
+                rows.append(nums)
+        locations = np.array(locs)
+        ncomp = (len(rows[0]) - 1) // len(locs) if rows else 1
+        cut = rows[0][0] if rows else None
+        while times and cut is not None and times[-1] >= cut:
+            times.pop(); values.pop()
+        for r in rows:
+            if len(r) != 1 + ncomp * len(locs):
+                continue            # a line cut short by a kill
+            times.append(r[0])
+            v = np.array(r[1:])
+            values.append(v.reshape(len(locs), ncomp) if ncomp > 1 else v)
+    if locations is None:
+        raise FileNotFoundError(f'{base}/*/{field}')
+    return locations, np.array(times), np.array(values)
 
 
 def write_csv(path, rows, cols, digits=6):

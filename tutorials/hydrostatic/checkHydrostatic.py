@@ -4,6 +4,7 @@
 Usage: checkHydrostatic.py CASE [--max-p-error E] [--max-rms-error E]
                                [--max-density-error E] [--max-mean-density-error E]
                                [--max-noise E] [--min-noise E]
+                               [--max-probe-error E]
 
 H is the free surface of the initial column (top particle + dx/2); p(y) is
 compared over the particles below the top two layers (where the summation
@@ -13,7 +14,9 @@ horizontal bins two spacings high (the p(y) curve), the RMS error is over
 single particles (it includes the particle noise of WCSPH); the noise is
 the particles' RMS about their own least-squares line p(y), whatever its
 slope. Exits 1 if a bound given on the command line is exceeded (or, for
-a run that must be noisy, the noise is below --min-noise).
+a run that must be noisy, the noise is below --min-noise). With `probes` in
+the cloud's properties, each probe's last pressure against rho0 g (H - y)
+(0 above the surface), probes within 2 dx of the surface left out.
 """
 import argparse
 import os
@@ -23,7 +26,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
     os.path.dirname(os.path.abspath(__file__)), '..', '..')), 'etc', 'python'))
-from foamio import time_dirs, read_positions, read_cloud_field  # noqa: E402
+from foamio import time_dirs, read_positions, read_cloud_field, read_probes  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument('case')
@@ -33,6 +36,7 @@ ap.add_argument('--max-density-error', type=float)
 ap.add_argument('--max-mean-density-error', type=float)
 ap.add_argument('--max-noise', type=float)
 ap.add_argument('--min-noise', type=float)
+ap.add_argument('--max-probe-error', type=float)
 ap.add_argument('--rho0', type=float, default=1000)
 ap.add_argument('--g', type=float, default=9.81)
 args = ap.parse_args()
@@ -70,6 +74,16 @@ print(f'  max |rho/rho0 - 1| (inner)           = {rhoErr:.5f}')
 print(f'  mean |rho/rho0 - 1| (inner)          = {rhoMean:.5f}')
 print(f'  mass: initial {m0.sum():.12g}, final {m.sum():.12g}, equal: {m0.sum() == m.sum()}')
 print(f'  kinetic energy at write times: ' + ' '.join(f'{k:.3g}' for k in ke))
+probeErr = None
+if os.path.isdir(os.path.join(args.case, 'postProcessing', 'probes')):
+    locs, pt, pv = read_probes(args.case, 'p')
+    y = locs[:, 1]
+    away = np.abs(y - H) > 2 * dx
+    want = args.rho0 * args.g * np.maximum(H - y, 0)
+    errs = np.abs(pv[-1] - want) / scale
+    probeErr = errs[away].max()
+    print(f'  probes at t = {pt[-1]:g} s (of rho0 g H): ' + ', '.join(
+        f'y {yy:.3f} {e:.4f}' for yy, e in zip(y[away], errs[away])) + f'; largest {probeErr:.4f}')
 
 try:
     import matplotlib
@@ -99,6 +113,8 @@ if args.max_noise is not None and noise > args.max_noise:
     fail.append(f'pressure noise {noise:.4f} > {args.max_noise}')
 if args.min_noise is not None and noise < args.min_noise:
     fail.append(f'pressure noise {noise:.4f} < {args.min_noise} (this run must be noisy)')
+if args.max_probe_error is not None and (probeErr is None or probeErr > args.max_probe_error):
+    fail.append(f'probe pressure error {probeErr} > {args.max_probe_error}')
 if fail:
     print('FAILED: ' + '; '.join(fail))
     sys.exit(1)

@@ -42,3 +42,6 @@ solver->describe(Info);
 Info<< endl;
 
 regimeMonitor regime;
+
+// The cloud's `probes` (none: nothing sampled)
+cloudProbes probes(cloud);

@@ -16,6 +16,7 @@ Description
     absent); startFrom latestTime skips incomplete latest times left by
     older runs (timeCompleteness). Warns once when the run leaves its
     solver's regime (WCSPH: Mach above 0.3; any: compression above 10 %).
+    The cloud's `probes` are sampled after every step (cloudProbes).
     Serial only for now: -parallel is refused.
 
 Usage
@@ -30,6 +31,7 @@ Usage
 #include "safeTimeWrite.H"
 #include "timeCompleteness.H"
 #include "regimeMonitor.H"
+#include "cloudProbes.H"
 #include "IFstream.H"
 
 int main(int argc, char *argv[])
@@ -113,6 +115,7 @@ int main(int argc, char *argv[])
         ++step;
 
         solver->step(runTime.deltaTValue());
+        probes.sample();
 
         if (step % reportInterval == 0 || runTime.writeTime())
         {

@@ -1,0 +1,120 @@
+#include "cloudProbes.H"
+#include "sphCloud.H"
+#include "sphKernel.H"
+#include "OSspecific.H"
+#include "IOmanip.H"
+
+Foam::cloudProbes::cloudProbes(const sphCloud& cloud)
+:
+    cloud_(cloud)
+{
+    const dictionary* dictPtr = cloud.dict().findDict("probes");
+    if (!dictPtr) return;
+    const dictionary& dict = *dictPtr;
+
+    points_ = dict.get<pointField>("probeLocations");
+    fields_ = dict.getOrDefault<wordList>("fields", wordList({"p"}));
+    const wordList valid({"p", "rho", "U"});
+    for (const word& f : fields_)
+    {
+        if (!valid.found(f))
+        {
+            FatalIOErrorInFunction(dict)
+                << "fields: " << f << " is not a cloud field (valid: "
+                << valid << ")" << exit(FatalIOError);
+        }
+    }
+    const boundBox& bb = cloud.mesh().bounds();
+    forAll(points_, i)
+    {
+        if (!bb.contains(points_[i]))
+        {
+            FatalIOErrorInFunction(dict)
+                << "probeLocations: probe " << i << " at " << points_[i]
+                << " is outside the mesh " << bb << exit(FatalIOError);
+        }
+    }
+
+    const Time& time = cloud.mesh().time();
+    const fileName dir = time.globalPath()/"postProcessing"/"probes"/time.timeName();
+    mkDir(dir);
+    for (const word& f : fields_)
+    {
+        files_.append(new OFstream(dir/f));
+        OFstream& os = files_.last();
+        forAll(points_, i)
+        {
+            os  << "# Probe " << i << ' ' << points_[i] << nl;
+        }
+        os  << '#' << setw(16) << "Probe";
+        forAll(points_, i) os << ' ' << setw(16) << i;
+        os  << nl << '#' << setw(16) << "Time" << endl;
+    }
+}
+
+
+void Foam::cloudProbes::interpolate
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    const pointField& points,
+    scalarField& p,
+    scalarField& rho,
+    vectorField& U,
+    scalarField& weight
+)
+{
+    const label n = s.size(), np = points.size();
+    p.setSize(np, 0);
+    rho.setSize(np, 0);
+    U.setSize(np, Zero);
+    weight.setSize(np, 0);
+    for (label k = 0; k < np; ++k)
+    {
+        scalar sw = 0, sp = 0, srho = 0, ux = 0, uy = 0, uz = 0;
+        #pragma omp parallel for schedule(static) reduction(+: sw, sp, srho, ux, uy, uz)
+        for (label j = 0; j < n; ++j)
+        {
+            const scalar r = mag(points[k] - s.x[j]);
+            if (r >= sphKernel::kappa*s.h[j]) continue;
+            const scalar w = s.m[j]/s.rho[j]*W.W(r, s.h[j]);
+            sw += w;
+            sp += w*s.p[j];
+            srho += w*s.rho[j];
+            ux += w*s.U[j].x();
+            uy += w*s.U[j].y();
+            uz += w*s.U[j].z();
+        }
+        weight[k] = sw;
+        if (sw > 0)
+        {
+            p[k] = sp/sw;
+            rho[k] = srho/sw;
+            U[k] = vector(ux, uy, uz)/sw;
+        }
+    }
+}
+
+
+void Foam::cloudProbes::sample()
+{
+    if (!active()) return;
+    scalarField p, rho, w;
+    vectorField U;
+    interpolate(cloud_.state(), cloud_.kernelTable(), points_, p, rho, U, w);
+    const word t = cloud_.mesh().time().timeName();
+    forAll(fields_, f)
+    {
+        OFstream& os = files_[f];
+        os  << setw(17) << t;
+        forAll(points_, i)
+        {
+            os  << ' ' << setw(16);
+            if (fields_[f] == "p") os << p[i];
+            else if (fields_[f] == "rho") os << rho[i];
+            else os << U[i];
+        }
+        // A line per step, flushed: a run cut off keeps every step written
+        os  << endl;
+    }
+}
