@@ -92,6 +92,24 @@ void Foam::densityDiffusionModel::addPairTerms
     const scalar c0 = eos_->c0();
     const scalar rho0 = eos_->rho0();
     const bool gradient = G.size() == n;
+
+    // Hydrostatic density of each particle below the fluid's highest point
+    // (one equation-of-state call a particle, not a pair): rhoH_ji =
+    // rhoH_j - rhoH_i, Fourtakas's pair form to second order in p/B, and
+    // exact for a column whose surface is that point
+    scalarField rhoH;
+    if (hydrostatic)
+    {
+        scalar top = GREAT;
+        for (label i = 0; i < n; ++i) top = min(top, g & s.x[i]);
+        rhoH.setSize(n);
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            rhoH[i] = eos_->density(rho0*((g & s.x[i]) - top)) - rho0;
+        }
+    }
+
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
@@ -103,7 +121,7 @@ void Foam::densityDiffusionModel::addPairTerms
             scalar drho = s.rho[j] - s.rho[i];
             if (hydrostatic)
             {
-                drho -= eos_->density(-rho0*(g & xij)) - rho0;
+                drho -= rhoH[j] - rhoH[i];
             }
             // psi_ij . grad_i W_ij with grad_i W_ij = gradW x_ij, x_ji = -x_ij
             scalar psiGradW = -2*drho*s.gradW[k];

@@ -15,9 +15,14 @@ Description
 
     and differs in two choices: G, a renormalised density gradient
     (antuono; zero otherwise), and rhoH, the hydrostatic density
-    difference rho(rho0 g . x_ji) - rho0 of the fluid's equation of state
-    (fourtakas; zero otherwise), which stops the diffusion from flattening
-    a column's hydrostatic density. Walls take no part (as DualSPHysics).
+    difference of the fluid's equation of state (fourtakas; zero
+    otherwise), which stops the diffusion from flattening a column's
+    hydrostatic density. Fourtakas et al. write it rho(rho0 g . x_ji) -
+    rho0 per pair; here it is rhoH_j - rhoH_i with rhoH_i the density at
+    the hydrostatic pressure below the fluid's highest point, equal to
+    second order in p/B and one equation-of-state call a particle (the
+    pair form's pow() per pair made a WCSPH step 3.8x slower). Walls take
+    no part (as DualSPHysics).
 
 SourceFiles
     densityDiffusionModel.C
