@@ -21,7 +21,7 @@ import matplotlib.ticker
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from timefiles import grab, grab_all, elapsed, rss_mb, exit_ok  # noqa: E402
 
-THREADS = (1, 2)
+THREADS = tuple(int(t) for t in os.environ.get("BENCH_THREADS", "1 2").split())
 SOLVERS = os.environ.get("BENCH_SOLVERS", "sph dfsph iisph").split()
 
 
@@ -98,7 +98,7 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
             row = [name.get(c, c), N, r.get("fluid"), r.get("boundary"), r.get("steps"),
                    r.get("its"), t, r.get("wall"),
                    r["wall"]/float(end) if r else None, r.get("total"), r.get("rate"),
-                   r.get("rss"), r.get("bpp"), ifoam[N] if t == 1 else None]
+                   r.get("rss"), r.get("bpp"), ifoam[N] if t == THREADS[0] else None]
             rows.append(row)
             print("".join(f"{'-' if v is None else format(v, f):>{w}}"
                           for v, f, w in zip(row, fmts, widths)))
@@ -120,7 +120,7 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
               + f"  ({len(ok)} sizes)")
         ax.plot(x, [r["rate"] for r in ok], "o-", label=f"{name.get(c, c)}, {t} thread(s)")
       for N in Ns:
-        a, b = runs[(c, N, 1)], runs[(c, N, 2)]
+        a, b = runs.get((c, N, 1)), runs.get((c, N, 2))
         if a and b:
             print(f"  {name.get(c, c)} N = {N}: 2-thread speed-up {a['wall']/b['wall']:.2f}x")
     # Wall time per simulated second against wcsph's, same N and threads
@@ -133,7 +133,7 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
                           f"{b['wall']/a['wall']:.2f}x {name.get(SOLVERS[0], SOLVERS[0])}'s wall time")
     # Marginal memory: slope of peak RSS against particles, free of the
     # fixed libraries/mesh share that inflates bytes/particle
-    ok = [runs[(SOLVERS[0], N, 1)] for N in Ns if runs[(SOLVERS[0], N, 1)]]
+    ok = [runs[(SOLVERS[0], N, 1)] for N in Ns if runs.get((SOLVERS[0], N, 1))]
     if len(ok) > 1:
         n = [r["fluid"] + r["boundary"] for r in ok]
         s = np.polyfit(n, [r["rss"]*2**20 for r in ok], 1)[0]
