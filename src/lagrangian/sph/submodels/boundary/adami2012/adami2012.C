@@ -80,17 +80,17 @@ void Foam::boundaryModels::adami2012::correct
     #pragma omp parallel for schedule(static)
     for (label b = 0; b < nb; ++b)
     {
-        scalar sumW = 0, sumP = 0;
+        scalar sumP = 0;
         vector sumRhoR(Zero);
-        for (label k = bStart_[b]; k < bStart_[b + 1]; ++k)
-        {
-            const label f = bFluid_[k];
-            const vector r = s.xb[b] - s.x[f];
-            const scalar w = W.W(mag(r), s.h[f], s.hb[b]);
-            sumW += w;
-            sumP += s.p[f]*w;
-            sumRhoR += s.rho[f]*w*r;
-        }
+        const scalar sumW = sumFluid
+        (
+            s, W, b,
+            [&](label f, scalar w, const vector& r)
+            {
+                sumP += s.p[f]*w;
+                sumRhoR += s.rho[f]*w*r;
+            }
+        );
         // Clamped like the fluid: a wall never pulls on the fluid
         s.pb[b] = sumW > 0 ? max((sumP + (g & sumRhoR))/sumW, scalar(0)) : 0;
         if (eos) s.rhob[b] = eos->density(s.pb[b]);
@@ -130,15 +130,12 @@ void Foam::boundaryModels::adami2012::dummyVelocity
     #pragma omp parallel for schedule(static)
     for (label b = 0; b < nb; ++b)
     {
-        scalar sumW = 0;
         vector sumU(Zero);
-        for (label k = bStart_[b]; k < bStart_[b + 1]; ++k)
-        {
-            const label f = bFluid_[k];
-            const scalar w = W.W(mag(s.xb[b] - s.x[f]), s.h[f], s.hb[b]);
-            sumW += w;
-            sumU += w*s.U[f];
-        }
+        const scalar sumW = sumFluid
+        (
+            s, W, b,
+            [&](label f, scalar w, const vector&) { sumU += w*s.U[f]; }
+        );
         // No fluid in reach: no pair uses it; the wall's own velocity
         Ub[b] = sumW > 0 ? 2*s.Uw[b] - sumU/sumW : s.Uw[b];
     }

@@ -42,6 +42,29 @@ class adami2012
     mutable labelList bStart_;
     mutable labelList bFluid_;
 
+    //- Shepard extrapolation to boundary particle b: add(f, w, r_bf) for
+    //  each fluid neighbour f with its kernel weight w; returns sum w
+    template<class Add>
+    scalar sumFluid
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const label b,
+        const Add& add
+    ) const
+    {
+        scalar sumW = 0;
+        for (label k = bStart_[b]; k < bStart_[b + 1]; ++k)
+        {
+            const label f = bFluid_[k];
+            const vector r = s.xb[b] - s.x[f];
+            const scalar w = W.W(mag(r), s.h[f], s.hb[b]);
+            sumW += w;
+            add(f, w, r);
+        }
+        return sumW;
+    }
+
     virtual void dummyVelocity
     (
         const sphFluidState& s,
