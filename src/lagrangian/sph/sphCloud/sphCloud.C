@@ -67,7 +67,7 @@ Foam::sphCloud::sphCloud
             dict_.subOrEmptyDict("densityDiffusion"), dict_
         )
     ),
-    neighbourSkin_(dict_.getOrDefault<scalar>("neighbourSkin", 0.1)),
+    neighbourSkin_(0),
     eulerianOutput_(dict_.getOrDefault<bool>("eulerianOutput", false)),
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
@@ -83,13 +83,8 @@ Foam::sphCloud::sphCloud
             << " densityDiffusion { type none; } with density summation"
             << exit(FatalIOError);
     }
-    if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "neighbourSkin " << neighbourSkin_ << ": give a fraction of the"
-            << " kernel support in [0, 1] (default 0.1)" << exit(FatalIOError);
-    }
-    state_.listKappa = sphKernel::kappa*(1 + neighbourSkin_);
+    // wcsph's; an implicit solver sets its own
+    defaultNeighbourSkin(0.1);
 
     if (dict_.found("damping"))
     {
@@ -328,6 +323,20 @@ void Foam::sphCloud::readState()
         }
         ++i;
     }
+}
+
+
+void Foam::sphCloud::defaultNeighbourSkin(const scalar skin)
+{
+    neighbourSkin_ = dict_.getOrDefault<scalar>("neighbourSkin", skin);
+    if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "neighbourSkin " << neighbourSkin_ << ": give a fraction of the"
+            << " kernel support in [0, 1] (default 0.1 with wcsph, 0 with"
+            << " dfsph and iisph)" << exit(FatalIOError);
+    }
+    state_.listKappa = sphKernel::kappa*(1 + neighbourSkin_);
 }
 
 

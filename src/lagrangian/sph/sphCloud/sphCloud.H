@@ -117,8 +117,9 @@ private:
 
     //- Verlet skin: the neighbour lists reach (1 + skin) times the kernel
     //  support and are rebuilt only when motion and growth of h could have
-    //  used the skin up. `neighbourSkin 0.1;` (default; 0 rebuilds every step)
-    const scalar neighbourSkin_;
+    //  used the skin up. `neighbourSkin 0.1;` (default with wcsph; the
+    //  implicit solvers' default is 0; 0 rebuilds every step)
+    scalar neighbourSkin_;
     bool eulerianOutput_;
 
     //- Optional settling (dynamic relaxation): velocities decay with time
@@ -273,6 +274,12 @@ public:
 
         //- The artificial viscosity's sound speed (0: none given)
         void setSoundSpeed(const scalar c) { soundSpeed_ = c; }
+
+        //- The Verlet skin when the dictionary gives none (a pressure
+        //  solver's default; before the first lists are built)
+        void defaultNeighbourSkin(const scalar skin);
+
+        scalar neighbourSkin() const { return neighbourSkin_; }
 
         //- A restart: neighbour lists and pair gradients at the state read
         void resume();

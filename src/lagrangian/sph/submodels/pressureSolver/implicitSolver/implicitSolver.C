@@ -36,7 +36,9 @@ Foam::implicitSolver::implicitSolver
     (
         dict.getOrDefault<scalar>
         (
-            "relaxation", iteration_ == iterationForm::monotone ? 1 : 0.5
+            "relaxation",
+            iteration_ == iterationForm::monotone ? 1
+          : cloud.state().nDim == 3 ? 0.25 : 0.5
         )
     ),
     nSteps_(0),
@@ -63,9 +65,9 @@ Foam::implicitSolver::implicitSolver
     {
         FatalIOErrorInFunction(dict)
             << "relaxation " << relaxation_ << " must be in (0, 1] (default"
-            << " 0.5 for iteration projected, 1 for monotone; at 0.7 the"
-            << " projected form hit its iteration cap in 21 of 400 steps of"
-            << " the a/40 dam break)"
+            << " 1 for iteration monotone; for projected 0.5 in 2D, 0.25 in"
+            << " 3D: Jacobi on a full lattice at h 1.3 dx (1.5 dx) diverges above"
+            << " 0.77 (0.61) in 2D and 0.48 (0.33) in 3D, tests/analysis/jacobiBound.py)"
             << exit(FatalIOError);
     }
     if (!(divergenceDensity_ >= 0 && divergenceDensity_ < 1))
@@ -99,6 +101,11 @@ Foam::implicitSolver::implicitSolver
             << " terms into its diagonal (valid with " << name << ": fixed, adaptiveDensity,"
             << " contour, contourDensity)" << exit(FatalIOError);
     }
+    // A step of the flow CFL moves the fastest particle CFL h, past any
+    // skin below 2 CFL: the lists are rebuilt every step (755 of 759 steps
+    // at skin 0.1, 744 at 0.35: dam break a/80, dfsph), so a skin only adds
+    // pairs to every pass (skin 0: 14.4 s against 17.1 s there)
+    cloud.defaultNeighbourSkin(0);
     if (dict.found("c0"))
     {
         cloud.setSoundSpeed(dict.get<scalar>("c0"));
@@ -319,7 +326,8 @@ void Foam::implicitSolver::describe(Ostream& os) const
     os  << ", maxIterations " << maxIterations_
         << ", iteration " << iterationNames[iteration_]
         << ", relaxation " << relaxation_
-        << ", CFL " << limits_.CFL() << endl;
+        << ", CFL " << limits_.CFL()
+        << ", neighbourSkin " << cloud_.neighbourSkin() << endl;
 }
 
 

@@ -18,7 +18,10 @@ Description
     d_ii and d_ji are written out): the predicted error e_i
     (rho_i + dt Drho_i/Dt - rho0, or dt Drho_i/Dt for the divergence)
     changes p_i by omega e_i alpha_i/dt^2, kept p_i >= 0. `iteration
-    projected` (default, omega 0.5): where p_i > 0 the error counts both
+    projected` (default; omega 0.5 in 2D, 0.25 in 3D: on a full lattice
+    at h 1.3 dx the largest eigenvalue of alpha A is 2.6 in 2D and 4.2 in
+    3D, so Jacobi diverges above omega 0.77 and 0.48; 0.61 and 0.33 at
+    1.5 dx, tests/analysis/jacobiBound.py): where p_i > 0 the error counts both
     ways, so too much pressure relaxes; elsewhere only compression.
     `iteration monotone` (omega 1, SPlisHSPlasH's DFSPH): only compression
     counts, so p only grows within a solve: about half the iterations and
@@ -51,7 +54,7 @@ Description
             divergenceDensity   0.6;    // dfsph: below this rho/rho0, no divergence solve
             maxIterations       100;    // each solve's cap
             iteration           projected; // or monotone
-            relaxation          0.5;    // omega; default 0.5 projected, 1 monotone
+            relaxation          0.5;    // omega; projected 0.5 (2D), 0.25 (3D); monotone 1
             CFL                 0.4;    // flow CFL h/|v|max (forceFactor, viscousFactor as stepLimits)
             c0                  20;     // only with artificial viscosity (its alpha c0 mu term)
         }

@@ -69,7 +69,8 @@ void Foam::pressureSolvers::wcsph::describe(Ostream& os) const
     os  << "    pressureSolver wcsph: equationOfState " << eos_->type()
         << " (c0 " << eos_->c0() << "), density "
         << sphCloud::densityNames[cloud_.density()]
-        << ", integrator " << integrator_->type() << endl;
+        << ", integrator " << integrator_->type()
+        << ", neighbourSkin " << cloud_.neighbourSkin() << endl;
 }
 
 
