@@ -23,6 +23,8 @@ from timefiles import grab, grab_all, elapsed, rss_mb, exit_ok  # noqa: E402
 
 THREADS = tuple(int(t) for t in os.environ.get("BENCH_THREADS", "1 2").split())
 SOLVERS = os.environ.get("BENCH_SOLVERS", "sph dfsph iisph").split()
+TANK = os.environ.get("BENCH_TANK", "4")
+SCENE = "3D, 4a tank a/2 deep" if TANK == "3d" else f"2D, {TANK}a tank"
 
 
 def sph_run(d, code, N, t):
@@ -69,7 +71,7 @@ def main(d, Ns):
                r"(?m)^endTime\s+(\S+);", str)
 
     print(f"""
-Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
+Dam-break benchmark ({SCENE}, endTime {end} s, one write at the end)
   git {rev}, {os.cpu_count()} cores
   (timings are only comparable on an otherwise idle machine)
   wall_s         sphFoam's WallTime: its time loop, first step to the final
@@ -148,7 +150,7 @@ Dam-break benchmark (2D, 4a tank, endTime {end} s, one write at the end)
     ax.set_xlabel("fluid particles")
     ax.set_ylabel("million particle-steps / s (time loop)")
     ax.set_yscale("log")
-    ax.set_title(f"sphFoam dam break, endTime {end} s")
+    ax.set_title(f"sphFoam dam break ({SCENE}), endTime {end} s")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
