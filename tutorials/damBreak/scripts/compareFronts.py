@@ -75,9 +75,11 @@ def wall_time(case):
 
 
 def solver_log(case):
-    """Steps, pressure iterations per step (NaN for WCSPH and interFoam) and
-    [(t, max compression)] from the case's solver log."""
-    steps, its, comp = np.nan, np.nan, []
+    """Steps, pressure iterations per step (NaN for WCSPH and interFoam),
+    [(t, max compression)], the peak compression over every step [%] and
+    the mean density error after the density solves [%] (NaN for WCSPH)
+    from the case's solver log."""
+    steps, its, comp, peak, mean = np.nan, np.nan, [], np.nan, np.nan
     for log in ('log.sphFoam', 'log.interFoam'):
         path = os.path.join(case, log)
         if not os.path.exists(path):
@@ -94,7 +96,11 @@ def solver_log(case):
             its = float(m.group(1)) + float(m.group(2))
         comp = [(float(t), float(e)) for t, e in re.findall(
             r'^Time = (\S+)\s.*max\(rho/rho0-1\) = (\S+)', text, re.M)]
-    return steps, its, comp
+        m = re.search(r'max compression ([\d.eE+-]+) %', text)
+        peak = float(m.group(1)) if m else np.nan
+        m = re.search(r'mean compression after the density solve: mean ([\d.eE+-]+)', text)
+        mean = 100*float(m.group(1)) if m else np.nan
+    return steps, its, comp, peak, mean
 
 
 def time_at(T, Z, z):
@@ -156,10 +162,11 @@ def analyse_tank(tank, cases, exp):
     for code, N, path in sorted(cases):
         T, Z = read_front(path)
         raw, aligned, shift = rms_errors(T, Z, eT, eZ, L - 0.1, tmax)
-        steps, its, comp = solver_log(path)
+        steps, its, comp, peak, mean = solver_log(path)
         rows.append(dict(tank=tank, code=code, N=N, wall_s=wall_time(path),
                          raw_rms=raw, aligned_rms=aligned, T_shift=shift,
                          steps=steps, iterations=its, compression=comp,
+                         peak_compression=peak, mean_density_error=mean,
                          T=T, Z=Z))
     ref = [r for r in rows if r['code'] == 'interFoam']
     ref = max(ref, key=lambda r: r['N']) if ref else None
@@ -171,7 +178,8 @@ def analyse_tank(tank, cases, exp):
 
 
 COLUMNS = ['tank', 'code', 'N', 'wall_s', 'raw_rms', 'aligned_rms',
-           'diff_finest_interFoam', 'T_shift', 'steps', 'iterations']
+           'diff_finest_interFoam', 'T_shift', 'steps', 'iterations',
+           'peak_compression', 'mean_density_error']
 
 
 def write_results(rows, path):
@@ -253,17 +261,23 @@ def write_readme(path, run_dir, tables):
              'origin, aligned so that Z = 1.44 at T = 1.19, and against the finest',
              'interFoam run). `sph` is WCSPH (the default solver), `dfsph` and `iisph`',
              'the same case with `pressureSolver { type dfsph; }` or `iisph`, `-monotone`',
-             'with `iteration monotone` (the pressure only grows within a solve). Wall seconds',
+             'with `iteration monotone` (the pressure only grows within a solve), `+noSlip`',
+             'with `slip noSlip` walls. Peak compression: the largest max(rho/rho0 - 1)',
+             'over every step; mean density error: the mean compression left after',
+             'the density solves, over the run (tolerance 0.05 %). Wall seconds',
              'are the solver\'s own (2 threads), writes included; iterations per step are',
              'the pressure solves\' (DFSPH: density and divergence together).',
              '']
     for tank, rows in tables:
         lines += [f'## {tank}', '',
-                  '| code | a/N | wall s | steps | iterations/step | raw RMS | aligned RMS | vs finest interFoam |',
-                  '|---|---|---|---|---|---|---|---|']
+                  '| code | a/N | wall s | steps | iterations/step | peak compression % | mean density error % | raw RMS | aligned RMS | vs finest interFoam |',
+                  '|---|---|---|---|---|---|---|---|---|---|']
         for r in rows:
-            its = f"{r['iterations']:.1f}" if np.isfinite(r['iterations']) else '-'
-            lines.append(f"| {r['code']} | {r['N']} | {r['wall_s']:.1f} | {r['steps']} | {its} | "
+            def fmt(v, f):
+                return format(v, f) if np.isfinite(v) else '-'
+            lines.append(f"| {r['code']} | {r['N']} | {r['wall_s']:.1f} | {r['steps']} | "
+                         f"{fmt(r['iterations'], '.1f')} | {fmt(r['peak_compression'], '.2f')} | "
+                         f"{fmt(r['mean_density_error'], '.3f')} | "
                          f"{r['raw_rms']:.3f} | {r['aligned_rms']:.3f} | {r['diff_finest_interFoam']:.3f} |")
         lines.append('')
         for name, title in (('front', 'front'), ('errorVsTime', 'speed against accuracy'),
