@@ -90,16 +90,78 @@ public:
         vectorField Uw;
 
 
-    label size() const { return x.size(); }
+    // Ghosts: images of fluid particles (periodicHalo), stored after them
+
+        //- The fluid particles are [0, nFluid); ghost k is at nFluid + k
+        label nFluid = 0;
+
+        //- Ghost k stands for particle ghostSource[k], ghostShift[k] away
+        labelList ghostSource;
+        vectorField ghostShift;
+
+
+    //- The fluid particles (not their ghosts): what every loop updates
+    label size() const { return nFluid; }
+
+    label nGhosts() const { return ghostSource.size(); }
 
     void setSize(const label n)
     {
         x.setSize(n); U.setSize(n); a.setSize(n, Zero); rho.setSize(n);
         p.setSize(n, Zero); h.setSize(n); m.setSize(n); id.setSize(n);
+        nFluid = n;
+        ghostSource.clear();
+        ghostShift.clear();
     }
 
-    //- Reorder the fluid arrays: new[k] = old[order[k]] (in parallel: done
-    //  at every neighbour-list build); the lists must be built again
+    //- The fluid particles alone: every per-particle array cut to nFluid
+    void dropGhosts()
+    {
+        if (!nGhosts()) return;
+        auto cut = [this](auto& f) { if (f.size() > nFluid) f.setSize(nFluid); };
+        cut(x); cut(U); cut(a); cut(rho); cut(p); cut(h); cut(m); cut(id);
+        cut(omega);
+        for (scalarField& f : carried) cut(f);
+        ghostSource.clear();
+        ghostShift.clear();
+    }
+
+    //- A field's ghost entries copied from the particles they stand for
+    //  (sized to fluid + ghosts first: a field assigned from a fluid-sized
+    //  one has lost them)
+    template<class Type>
+    void toGhosts(List<Type>& f) const
+    {
+        const label ng = nGhosts();
+        if (!ng || f.size() < nFluid) return;
+        f.setSize(nFluid + ng);
+        for (label k = 0; k < ng; ++k) f[nFluid + k] = f[ghostSource[k]];
+    }
+
+    //- Every ghost's state from its particle's (translations: the
+    //  velocity is the same, the position shifted)
+    void refreshGhosts()
+    {
+        const label ng = nGhosts();
+        if (!ng) return;
+        toGhosts(x);
+        for (label k = 0; k < ng; ++k) x[nFluid + k] += ghostShift[k];
+        toGhosts(U); toGhosts(a); toGhosts(rho); toGhosts(p); toGhosts(h);
+        toGhosts(m); toGhosts(id); toGhosts(omega);
+        // Not the carried fields: a solver's own state, read per particle
+    }
+
+    //- Ghosts for the fluid particles (after dropGhosts)
+    void setGhosts(labelList&& source, vectorField&& shift)
+    {
+        ghostSource = std::move(source);
+        ghostShift = std::move(shift);
+        refreshGhosts();
+    }
+
+    //- Reorder the fluid arrays (no ghosts): new[k] = old[order[k]] (in
+    //  parallel: done at every neighbour-list build); the lists must be
+    //  built again
     void permute(const labelList& order)
     {
         auto reorder = [&order](auto& f)
@@ -121,7 +183,7 @@ public:
     }
 
     //- Total fluid mass
-    scalar totalMass() const { return sum(m); }
+    scalar totalMass() const { return sum(SubList<scalar>(m, nFluid)); }
 
     //- Index of the fluid particle nearest to each point (a scan of all:
     //  for the few control and skeleton points)
@@ -131,7 +193,7 @@ public:
         forAll(points, c)
         {
             scalar d2 = VGREAT;
-            forAll(x, i)
+            for (label i = 0; i < nFluid; ++i)
             {
                 const scalar r2 = magSqr(x[i] - points[c]);
                 if (r2 < d2) { d2 = r2; k[c] = i; }

@@ -161,3 +161,30 @@ void Foam::cellGrid::pairs
         }
     }
 }
+
+
+void Foam::cellGrid::append
+(
+    neighbourList& nbr,
+    const neighbourList& extra,
+    const label offset
+)
+{
+    const label n = nbr.size();
+    const neighbourList own(nbr);
+    nbr.offsets_[0] = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        nbr.offsets_[i + 1] =
+            nbr.offsets_[i] + (own.end(i) - own.begin(i))
+          + (extra.end(i) - extra.begin(i));
+    }
+    nbr.index_.setSize(nbr.offsets_[n]);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        label k = nbr.offsets_[i];
+        for (label l = own.begin(i); l < own.end(i); ++l) nbr.index_[k++] = own[l];
+        for (label l = extra.begin(i); l < extra.end(i); ++l) nbr.index_[k++] = extra[l] + offset;
+    }
+}

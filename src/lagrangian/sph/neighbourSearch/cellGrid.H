@@ -127,6 +127,15 @@ public:
         neighbourList& nbr
     ) const;
 
+    //- Each of nbr's lists followed by extra's, its indices plus offset
+    //  (extra: one list per nbr list)
+    static void append
+    (
+        neighbourList& nbr,
+        const neighbourList& extra,
+        const label offset
+    );
+
     //- Visit the sorted indices in the cells that reach within radius of
     //  p: rows farther than radius are skipped and each row is cut to the
     //  ball's chord, so the scan is a ball of cells, not a cube (half the

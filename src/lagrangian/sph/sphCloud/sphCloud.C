@@ -49,6 +49,7 @@ Foam::sphCloud::sphCloud
     soundSpeed_(0),
     fresh_(false),
     domain_(mesh.bounds()),
+    halo_(mesh),
     pressureGradient_
     (
         pressureGradientNames.getOrDefault
@@ -119,6 +120,7 @@ Foam::sphCloud::sphCloud
     viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
     for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
     boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
+    boundary_->setPeriodic(halo_);
     if (boundary_->noSlip() && !viscous_.laminar())
     {
         FatalIOErrorInFunction(dict_.subDict("boundary"))
@@ -129,6 +131,14 @@ Foam::sphCloud::sphCloud
     }
     smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
     control_ = controlModel::New(dict_, mesh.time().path()/mesh.time().constant()/"triSurface");
+    if (control_->active() && halo_.active())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "control " << control_->type() << " with cyclic patches: the"
+            << " control sums do not see the fluid's periodic images yet"
+            << " (valid with cyclic patches: control none)"
+            << exit(FatalIOError);
+    }
     const scalar restitution = dict_.getOrDefault<scalar>("wallRestitution", 0);
     if (!(restitution >= 0) || restitution > 1)
     {
@@ -362,8 +372,18 @@ void Foam::sphCloud::updateNeighbours(const bool force)
         const scalar kappa = sphKernel::kappa;
         if (2*Foam::sqrt(move2) + kappa*grow <= neighbourSkin_*kappa*h0)
         {
+            // The ghosts follow their particles
+            s.refreshGhosts();
             return;
         }
+    }
+
+    // Particles that crossed a cyclic plane re-enter through its partner
+    s.dropGhosts();
+    if (halo_.active())
+    {
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i) s.x[i] = halo_.wrapped(s.x[i]);
     }
 
     // Cells sized for the mean support: a short kernel scans few cells, a
@@ -371,13 +391,48 @@ void Foam::sphCloud::updateNeighbours(const bool force)
     grid_.reset(domain_, s.listKappa*average(s.h), mesh_.solutionD());
     s.permute(grid_.sort(s.x));
     grid_.pairs(s.x, s.h, s.listKappa, s.fluidNbr);
+    if (halo_.active())
+    {
+        addGhosts();
+    }
     if (boundary_->active())
     {
         boundary_->findNeighbours(s);
     }
-    s.xListed = s.x;
-    s.hListed = s.h;
+    // The particles' own (ghosts follow them)
+    s.xListed = SubField<point>(s.x, n);
+    s.hListed = SubField<scalar>(s.h, n);
     ++nListBuilds_;
+}
+
+
+void Foam::sphCloud::addGhosts()
+{
+    sphFluidState& s = state_;
+    const label n = s.size();
+    labelList source;
+    vectorField shift;
+    halo_.images(SubList<point>(s.x, n), s.listKappa*max(s.h), source, shift);
+    if (source.empty()) return;
+
+    // Ghosts in the cell order of their own grid, so the search streams
+    pointField xg(source.size());
+    forAll(source, k) xg[k] = s.x[source[k]] + shift[k];
+    ghostGrid_.reset(boundBox(xg), s.listKappa*average(s.h), mesh_.solutionD());
+    const labelList order(ghostGrid_.sort(xg));
+    s.setGhosts(labelList(UIndirectList<label>(source, order)), vectorField(shift, order));
+
+    // Pairs from each particle to the ghosts, within kappa max(h_i, h_j)
+    // like the fluid's own
+    neighbourList toGhosts;
+    ghostGrid_.neighbours
+    (
+        pointField(SubList<point>(s.x, n)), scalarField(SubList<scalar>(s.h, n)),
+        pointField(SubList<point>(s.x, s.nGhosts(), n)),
+        scalarField(SubList<scalar>(s.h, s.nGhosts(), n)),
+        s.listKappa, false, toGhosts
+    );
+    cellGrid::append(s.fluidNbr, toGhosts, n);
 }
 
 
@@ -624,6 +679,7 @@ void Foam::sphCloud::estimateDensity(const bool fresh)
         updateNeighbours();
     }
     computeDensity();
+    state_.refreshGhosts();
 }
 
 
@@ -665,6 +721,8 @@ void Foam::sphCloud::prepareAccelerations()
 
 void Foam::sphCloud::correctWalls(const equationOfState* eos, const vector& g)
 {
+    // The solver has set p (and eos rho) on the particles: their ghosts too
+    state_.refreshGhosts();
     if (boundary_->active())
     {
         boundary_->correct(state_, *W_, eos, g);
@@ -674,6 +732,7 @@ void Foam::sphCloud::correctWalls(const equationOfState* eos, const vector& g)
 
 void Foam::sphCloud::accelerations(const bool pressure)
 {
+    state_.refreshGhosts();
     state_.a = g_;
     if (pressure)
     {
@@ -711,8 +770,9 @@ void Foam::sphCloud::accelerations(const bool pressure)
 }
 
 
-void Foam::sphCloud::pressureAccelerations(vectorField& a) const
+void Foam::sphCloud::pressureAccelerations(vectorField& a)
 {
+    state_.refreshGhosts();
     a.setSize(state_.size());
     a = Zero;
     // No viscous coefficients: the pair pass sums the pressure term alone
@@ -736,8 +796,9 @@ void Foam::sphCloud::kick(const scalar dt)
 }
 
 
-void Foam::sphCloud::densityRate(scalarField& drhodt) const
+void Foam::sphCloud::densityRate(scalarField& drhodt)
 {
+    state_.refreshGhosts();
     const sphFluidState& s = state_;
     const label n = s.size();
     drhodt.setSize(n);
@@ -841,6 +902,6 @@ Foam::scalar Foam::sphCloud::maxSpeed() const
 Foam::scalar Foam::sphCloud::kineticEnergy() const
 {
     scalar ke = 0;
-    forAll(state_.m, i) ke += 0.5*state_.m[i]*magSqr(state_.U[i]);
+    for (label i = 0; i < state_.size(); ++i) ke += 0.5*state_.m[i]*magSqr(state_.U[i]);
     return ke;
 }

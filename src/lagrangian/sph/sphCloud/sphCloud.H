@@ -54,6 +54,7 @@ SourceFiles
 #include "controlModel.H"
 #include "clockValue.H"
 #include "wallReflection.H"
+#include "periodicHalo.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 
@@ -93,6 +94,10 @@ private:
     sphFluidState state_;
     boundBox domain_;
     cellGrid grid_;
+
+    //- Cyclic patches: the fluid's periodic images (ghosts) and their grid
+    periodicHalo halo_;
+    cellGrid ghostGrid_;
 
     autoPtr<sphKernel> kernel_;
     autoPtr<sphKernelTable> W_;
@@ -166,6 +171,10 @@ private:
         //- Cell sort, fluid and wall neighbour lists, when forced or when a
         //  particle has moved half the skin since they were built
         void updateNeighbours(const bool force = false);
+
+        //- The fluid's periodic images as ghosts, and each particle's
+        //  ghost neighbours after its own (at a list build)
+        void addGhosts();
 
         //- Sum_j m_j W_ij (+ walls) into a new field, where select(i)
         //  holds (empty: everywhere; elsewhere 0); with pairGradients also
@@ -299,7 +308,7 @@ public:
 
         //- a = the pressure and wall-pressure accelerations of the current
         //  p alone (an implicit solver's iterations: p an increment)
-        void pressureAccelerations(vectorField& a) const;
+        void pressureAccelerations(vectorField& a);
 
         //- The solver's per-particle field `name`, carried through
         //  permutations and writes (state.carried); made on first use,
@@ -309,7 +318,7 @@ public:
 
         //- The continuity equation's rate, sum_j m_j v_ij . grad W_ij
         //  (+ walls), on the current lists and pair gradients
-        void densityRate(scalarField& drhodt) const;
+        void densityRate(scalarField& drhodt);
 
         //- The end of a step: control's velocity constraint, damping, the
         //  particles stored at write times. lastKick: the time the step's

@@ -32,9 +32,17 @@ void Foam::sphCloud::storeParticles()
     const sphFluidState& s = state_;
     const label n = s.size();
 
+    // A particle past a cyclic plane (since the last list build) is
+    // written where it re-enters
+    pointField x(SubList<point>(s.x, n));
+    if (halo_.active())
+    {
+        for (point& p : x) p = halo_.wrapped(p);
+    }
+
     // Cell, tet and barycentric coordinates of every particle, found in
     // parallel; the lazily built searches and addressing come first
-    if (n) findCell(s.x[0]);
+    if (n) findCell(x[0]);
     (void)mesh_.cellTree();
     (void)mesh_.tetBasePtIs();
     (void)mesh_.cells();
@@ -43,21 +51,21 @@ void Foam::sphCloud::storeParticles()
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        celli[i] = findCell(s.x[i]);
+        celli[i] = findCell(x[i]);
         if (celli[i] >= 0)
         {
-            mesh_.findTetFacePt(celli[i], s.x[i], tetFacei[i], tetPti[i]);
+            mesh_.findTetFacePt(celli[i], x[i], tetFacei[i], tetPti[i]);
             if (tetFacei[i] >= 0)
             {
                 coords[i] =
                     tetIndices(celli[i], tetFacei[i], tetPti[i])
-                   .tet(mesh_).pointToBarycentric(s.x[i]);
+                   .tet(mesh_).pointToBarycentric(x[i]);
             }
         }
     }
 
     DynamicList<label> lost, stored(n);
-    forAll(s.x, i)
+    for (label i = 0; i < n; ++i)
     {
         if (celli[i] < 0)
         {
@@ -70,7 +78,7 @@ void Foam::sphCloud::storeParticles()
         sphParticle* p =
             tetFacei[i] >= 0
           ? new sphParticle(mesh_, coords[i], celli[i], tetFacei[i], tetPti[i])
-          : new sphParticle(mesh_, s.x[i], celli[i]);
+          : new sphParticle(mesh_, x[i], celli[i]);
         p->U() = s.U[i];
         p->a() = s.a[i];
         p->rho() = s.rho[i];
@@ -86,7 +94,7 @@ void Foam::sphCloud::storeParticles()
         nLost_ += lost.size();
         WarningInFunction
             << lost.size() << " particles outside the mesh at time "
-            << mesh_.time().timeName() << ", first at " << s.x[lost[0]]
+            << mesh_.time().timeName() << ", first at " << x[lost[0]]
             << ": they are not written" << endl;
     }
 }

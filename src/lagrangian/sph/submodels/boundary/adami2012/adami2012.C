@@ -58,7 +58,9 @@ void Foam::boundaryModels::adami2012::findNeighbours(sphFluidState& s) const
     for (label b = 0; b < nb; ++b) bStart_[b + 1] += bStart_[b];
     bFluid_.setSize(s.wallNbr.nPairs());
     labelList fill(SubList<label>(bStart_, nb));
-    for (label i = 0; i < s.size(); ++i)
+    // Every fluid entry, ghosts too: a wall by a cyclic plane sees the
+    // fluid's images
+    for (label i = 0; i < s.wallNbr.size(); ++i)
     {
         for (label k = s.wallNbr.begin(i); k < s.wallNbr.end(i); ++k)
         {

@@ -25,12 +25,19 @@ SourceFiles
 #include "sphKernelTable.H"
 #include "equationOfState.H"
 #include "viscousCoeffs.H"
+#include "periodicHalo.H"
 
 namespace Foam
 {
 
 class boundaryModel
 {
+protected:
+
+    //- The mesh's cyclic planes: boundary particles near one are imaged
+    //  beyond its partner, as the fluid is (none: null)
+    const periodicHalo* periodic_ = nullptr;
+
 public:
 
     TypeName("boundaryModel");
@@ -59,6 +66,10 @@ public:
 
     //- Whether the walls hold the fluid by viscosity (slip noSlip)
     virtual bool noSlip() const { return false; }
+
+    //- The cyclic planes to image boundary particles through (before
+    //  initialise)
+    void setPeriodic(const periodicHalo& halo) { periodic_ = &halo; }
 
     //- Create the boundary particles in s (xb, hb, mb)
     virtual void initialise

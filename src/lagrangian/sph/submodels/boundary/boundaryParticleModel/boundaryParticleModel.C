@@ -71,7 +71,15 @@ void Foam::boundaryParticleModel::setParticles
 {
     const scalar h = max(s.h);
     grid_.reset(mesh_.bounds(), s.listKappa*h, mesh_.solutionD());
-    s.xb = pointField(xb, grid_.sort(xb));
+    // Images through cyclic planes: the fluid by a periodic end of a wall
+    // sees the wall continue (they lie in the grid's edge cells)
+    const pointField all
+    (
+        periodic_ && periodic_->active()
+      ? periodic_->withImages(xb, s.listKappa*h)
+      : xb
+    );
+    s.xb = pointField(all, grid_.sort(all));
     s.hb.setSize(s.xb.size(), h);
     s.Uw.setSize(s.xb.size(), Zero);
 }

@@ -76,6 +76,8 @@ void Foam::densityDiffusionModel::renormalisedGradient
         // usable gradient: it diffuses as molteni
         G[i] = mag(det(M)) > 1e-2 ? (inv(M) & b) : vector::zero;
     }
+    // The pair terms read G_j of periodic images too
+    s.toGhosts(G);
 }
 
 
@@ -91,7 +93,7 @@ void Foam::densityDiffusionModel::addPairTerms
     const label n = s.size();
     const scalar c0 = eos_->c0();
     const scalar rho0 = eos_->rho0();
-    const bool gradient = G.size() == n;
+    const bool gradient = G.size() >= n;
 
     // Hydrostatic density of each particle below the fluid's highest point
     // (one equation-of-state call a particle, not a pair): rhoH_ji =
@@ -108,6 +110,7 @@ void Foam::densityDiffusionModel::addPairTerms
         {
             rhoH[i] = eos_->density(rho0*((g & s.x[i]) - top)) - rho0;
         }
+        s.toGhosts(rhoH);
     }
 
     #pragma omp parallel for schedule(static)
