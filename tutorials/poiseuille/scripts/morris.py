@@ -70,7 +70,9 @@ def write_readme(path, results, times):
     head = text.split('<!-- results -->')[0].rstrip() + '\n\n'
     lines = ['<!-- results -->', '',
              'L2 error of u_x over the particles / u_max (steady centre-line speed), '
-             'written by `./Allrun` (scripts/morris.py):', '',
+             'written by `./Allrun` (scripts/morris.py); wall s is sphFoam\'s WallTime on '
+             + (f"OMP_NUM_THREADS={os.environ['OMP_NUM_THREADS']}" if 'OMP_NUM_THREADS' in os.environ
+                else f'{os.cpu_count()} cores') + ':', '',
              '| h/dx | N across | particles | wall s | ' + ' | '.join(f't = {t:g} s' for t in times) + ' |',
              '|---|---|---|---|' + '---|'*len(times)]
     for r in results:
