@@ -57,10 +57,19 @@ Foam::point Foam::periodicHalo::wrapped(const point& p) const
     {
         for (const plane& P : planes_)
         {
-            if (((q - P.c) & P.n) > 0) q += P.d;
+            if (past(P, q) > 0) q += P.d;
         }
     }
     return q;
+}
+
+
+void Foam::periodicHalo::wrap(UList<point>& x) const
+{
+    if (!active()) return;
+    const label n = x.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i) x[i] = wrapped(x[i]);
 }
 
 
@@ -84,7 +93,7 @@ void Foam::periodicHalo::images
         {
             const label i = k < x.size() ? k : src[k - x.size()];
             const vector s = k < x.size() ? Zero : sh[k - x.size()];
-            const scalar inside = (P.c - (x[i] + s)) & P.n;
+            const scalar inside = -past(P, x[i] + s);
             if (inside >= 0 && inside < reach)
             {
                 src.append(i);
@@ -109,7 +118,7 @@ Foam::pointField Foam::periodicHalo::withImages
     for (const point& p : x)
     {
         bool inside = true;
-        for (const plane& P : planes_) inside = inside && ((p - P.c) & P.n) <= 0;
+        for (const plane& P : planes_) inside = inside && past(P, p) <= 0;
         if (inside) in.append(p);
     }
     labelList source;

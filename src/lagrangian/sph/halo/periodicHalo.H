@@ -41,6 +41,9 @@ class periodicHalo
 
     List<plane> planes_;
 
+    //- Signed distance of p past plane P (> 0: outside, through P)
+    static scalar past(const plane& P, const point& p) { return (p - P.c) & P.n; }
+
 public:
 
     //- The cyclic patches of the mesh; FatalError for a rotational or a
@@ -54,6 +57,9 @@ public:
 
     //- p moved back inside through the plane it crossed (none: unchanged)
     point wrapped(const point& p) const;
+
+    //- Every point of x wrapped (no cyclic planes: unchanged)
+    void wrap(UList<point>& x) const;
 
     //- Images of x within reach of a cyclic plane, and of those images:
     //  source index and shift of each (image = x[source] + shift)

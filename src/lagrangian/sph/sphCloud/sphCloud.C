@@ -380,11 +380,7 @@ void Foam::sphCloud::updateNeighbours(const bool force)
 
     // Particles that crossed a cyclic plane re-enter through its partner
     s.dropGhosts();
-    if (halo_.active())
-    {
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i) s.x[i] = halo_.wrapped(s.x[i]);
-    }
+    halo_.wrap(s.x);
 
     // Cells sized for the mean support: a short kernel scans few cells, a
     // long one as many as it needs (cellGrid)

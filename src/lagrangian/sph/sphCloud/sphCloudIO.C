@@ -35,10 +35,7 @@ void Foam::sphCloud::storeParticles()
     // A particle past a cyclic plane (since the last list build) is
     // written where it re-enters
     pointField x(SubList<point>(s.x, n));
-    if (halo_.active())
-    {
-        for (point& p : x) p = halo_.wrapped(p);
-    }
+    halo_.wrap(x);
 
     // Cell, tet and barycentric coordinates of every particle, found in
     // parallel; the lazily built searches and addressing come first
