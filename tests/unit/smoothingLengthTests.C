@@ -155,6 +155,7 @@ TEST(adaptiveDensity, gateAdaptsOnlyTheSparse)
     adaptive model(dict("h0 0.01; epsilon 0.5; gate 0.5;"));
     sphFluidState s;
     s.nDim = 2;
+    s.nFluid = 3;
     s.rho = field({1, 4, 16});
     s.h = scalarField(3, 0.03);
     model.initialise(s);

@@ -17,10 +17,12 @@ Description
     older runs (timeCompleteness). Warns once when the run leaves its
     solver's regime (WCSPH: Mach above 0.3; any: compression above 10 %).
     The cloud's `probes` are sampled after every step (cloudProbes).
-    Serial only for now: -parallel is refused.
+    Runs in parallel on a decomposed case (decomposePar, then mpirun -np
+    N sphFoam -parallel): each processor owns the particles in its cells
+    and sees its neighbours' within reach (processorHalo).
 
 Usage
-    sphFoam [-cloud name]
+    sphFoam [-cloud name] [-parallel]
 
 \*---------------------------------------------------------------------------*/
 
@@ -42,10 +44,6 @@ int main(int argc, char *argv[])
         " properties)"
     );
     argList::addOption("cloud", "name", "cloud name (default: sph)");
-    // Each processor would run its own part alone: refuse until parallel
-    // runs exist
-    argList::noParallel();
-
     #include "setRootCase.H"
 
     const word cloudName(args.getOrDefault<word>("cloud", "sph"));
@@ -55,8 +53,8 @@ int main(int argc, char *argv[])
     safeTimeWrite::discardUnfinished(args.path());
     if
     (
-        isFile(args.path()/"system"/"controlDict")
-     && dictionary(IFstream(args.path()/"system"/"controlDict")())
+        isFile(args.rootPath()/args.globalCaseName()/"system"/"controlDict")
+     && dictionary(IFstream(args.rootPath()/args.globalCaseName()/"system"/"controlDict")())
        .getOrDefault<word>("startFrom", "") == "latestTime"
     )
     {
@@ -121,7 +119,7 @@ int main(int argc, char *argv[])
         {
             Info<< "Time = " << runTime.timeName()
                 << "  dt = " << runTime.deltaTValue()
-                << "  N = " << cloud.state().size()
+                << "  N = " << cloud.nParticles()
                 << "  max(rho/rho0-1) = " << cloud.maxDensityError()
                 << "  KE = " << cloud.kineticEnergy() << nl;
         }
@@ -156,9 +154,10 @@ int main(int argc, char *argv[])
         safeTimeWrite::write(runTime, [&]{ runTime.write(); });
     }
 
+    const label nParticles = cloud.nParticles();
     Info<< nl << "Steps = " << step
         << "  particle-steps/s = "
-        << cloud.state().size()*step/max(scalar(wallStart.elapsed()), SMALL)
+        << nParticles*step/max(scalar(wallStart.elapsed()), SMALL)
         << "  particles lost = " << cloud.nLost()
         << "  neighbour lists built = " << cloud.nListBuilds()
         << "  mass = " << cloud.totalMass() << nl;
@@ -167,6 +166,16 @@ int main(int argc, char *argv[])
         Info<< "Control: " << cloud.controlSeconds() << " s of the wall time ("
             << 100*cloud.controlSeconds()/max(scalar(wallStart.elapsed()), SMALL)
             << " %)" << nl;
+    }
+    if (Pstream::parRun())
+    {
+        // What the halo costs: ghosts against owned particles, and the
+        // values sent per step (refreshes and migrations excluded)
+        Info<< "Parallel: " << Pstream::nProcs() << " processors, halo "
+            << cloud.nHalo() << " ghosts (" << 100.0*cloud.nHalo()/max(nParticles, 1)
+            << " % of the particles) at the last list build, "
+            << cloud.haloBytes()/max(step, 1) << " bytes sent per step, "
+            << cloud.nMigrated() << " particles migrated" << nl;
     }
     solver->summary(Info);
     regime.summary();

@@ -14,7 +14,9 @@ using namespace Foam;
 // and sphParticle's fields
 wordList cloudFiles()
 {
-    wordList files({"coordinates", "positions", "origId", "origProcId"});
+    // The barycentric coordinates (a Cloud reads them, not the positions
+    // sphInit and sphFoam write as well, which decomposePar does not)
+    wordList files({"coordinates", "origId", "origProcId"});
     files.append(sphParticle::fieldNames());
     return files;
 }
@@ -63,9 +65,14 @@ Foam::wordList Foam::timeCompleteness::problems
     const fileName dir(casePath/timeName);
     DynamicList<word> bad;
     const fileName cloudDir(fileName(cloud::prefix)/cloudName);
-    for (const word& f : cloudFiles())
+    // A processor of a parallel run may own no particles: no cloud there
+    if (!Pstream::parRun() || isDir(dir/cloudDir))
     {
-        if (!isFile(dir/cloudDir/f)) bad.append("missing " + cloudDir/f);
+        for (const word& f : cloudFiles())
+        {
+            if (!isFile(dir/cloudDir/f)) bad.append("missing " + cloudDir/f);
+        }
+
     }
     if (!firstTime && !isFile(dir/"uniform"/"time"))
     {

@@ -35,6 +35,8 @@ Foam::cloudProbes::cloudProbes(const sphCloud& cloud)
         }
     }
 
+    // Parallel: every processor sums, the master writes
+    if (!Pstream::master()) return;
     const Time& time = cloud.mesh().time();
     const fileName dir = time.globalPath()/"postProcessing"/"probes"/time.timeName();
     mkDir(dir);
@@ -69,6 +71,8 @@ void Foam::cloudProbes::interpolate
     rho.setSize(np, 0);
     U.setSize(np, Zero);
     weight.setSize(np, 0);
+    // The sums over this processor's particles, then over all
+    scalarField sums(6*np, Zero);
     for (label k = 0; k < np; ++k)
     {
         scalar sw = 0, sp = 0, srho = 0, ux = 0, uy = 0, uz = 0;
@@ -85,12 +89,19 @@ void Foam::cloudProbes::interpolate
             uy += w*s.U[j].y();
             uz += w*s.U[j].z();
         }
+        const scalar v[6] = {sw, sp, srho, ux, uy, uz};
+        for (label c = 0; c < 6; ++c) sums[6*k + c] = v[c];
+    }
+    reduce(sums, sumOp<scalarField>());
+    for (label k = 0; k < np; ++k)
+    {
+        const scalar sw = sums[6*k];
         weight[k] = sw;
         if (sw > 0)
         {
-            p[k] = sp/sw;
-            rho[k] = srho/sw;
-            U[k] = vector(ux, uy, uz)/sw;
+            p[k] = sums[6*k + 1]/sw;
+            rho[k] = sums[6*k + 2]/sw;
+            U[k] = vector(sums[6*k + 3], sums[6*k + 4], sums[6*k + 5])/sw;
         }
     }
 }
@@ -102,6 +113,7 @@ void Foam::cloudProbes::sample()
     scalarField p, rho, w;
     vectorField U;
     interpolate(cloud_.state(), cloud_.kernelTable(), points_, p, rho, U, w);
+    if (!Pstream::master()) return;
     const word t = cloud_.mesh().time().timeName();
     forAll(fields_, f)
     {

@@ -20,6 +20,7 @@ Description
 #include "DynamicList.H"
 #include "HashTable.H"
 #include "neighbourList.H"
+#include "haloExchange.H"
 
 namespace Foam
 {
@@ -90,20 +91,30 @@ public:
         vectorField Uw;
 
 
-    // Ghosts: images of fluid particles (periodicHalo), stored after them
+    // Ghosts: periodic images of fluid particles (periodicHalo) and the
+    // particles of other processors within reach (processorHalo), stored
+    // after the fluid
 
         //- The fluid particles are [0, nFluid); ghost k is at nFluid + k
         label nFluid = 0;
 
-        //- Ghost k stands for particle ghostSource[k], ghostShift[k] away
+        //- Ghost k stands for particle ghostSource[k] (-1: another
+        //  processor's), ghostShift[k] away (its periodic shift)
         labelList ghostSource;
         vectorField ghostShift;
+
+        //- Another processor's ghosts: their slots and what is sent
+        haloExchange halo;
+
+        //- Parallel runs: each fluid particle's cell on this processor
+        //  (-1 unknown), so leaving it is found cheaply
+        labelList cell;
 
 
     //- The fluid particles (not their ghosts): what every loop updates
     label size() const { return nFluid; }
 
-    label nGhosts() const { return ghostSource.size(); }
+    label nGhosts() const { return ghostShift.size(); }
 
     void setSize(const label n)
     {
@@ -112,46 +123,71 @@ public:
         nFluid = n;
         ghostSource.clear();
         ghostShift.clear();
+        halo.clear();
+        cell.clear();
+    }
+
+    //- Visit every per-particle field a particle carries when it moves
+    //  to another processor (those a model does not use are empty)
+    template<class Visit>
+    void forEachField(const Visit& visit)
+    {
+        visit(x); visit(U); visit(a); visit(rho); visit(p); visit(h);
+        visit(m); visit(id); visit(omega);
+        for (const word& name : carried.sortedToc()) visit(carried[name]);
+        visit(cell);
     }
 
     //- The fluid particles alone: every per-particle array cut to nFluid
     void dropGhosts()
     {
+        halo.clear();
         if (!nGhosts()) return;
-        auto cut = [this](auto& f) { if (f.size() > nFluid) f.setSize(nFluid); };
-        cut(x); cut(U); cut(a); cut(rho); cut(p); cut(h); cut(m); cut(id);
-        cut(omega);
-        for (scalarField& f : carried) cut(f);
+        forEachField([this](auto& f) { if (f.size() > nFluid) f.setSize(nFluid); });
         ghostSource.clear();
         ghostShift.clear();
     }
 
-    //- A field's ghost entries copied from the particles they stand for
-    //  (sized to fluid + ghosts first: a field assigned from a fluid-sized
-    //  one has lost them)
+    //- A field's periodic ghosts copied from their particles (a field in
+    //  use: at least fluid-sized; sized to fluid + ghosts first)
     template<class Type>
-    void toGhosts(List<Type>& f) const
+    void toLocalGhosts(List<Type>& f) const
     {
         const label ng = nGhosts();
         if (!ng || f.size() < nFluid) return;
         f.setSize(nFluid + ng);
-        for (label k = 0; k < ng; ++k) f[nFluid + k] = f[ghostSource[k]];
+        for (label k = 0; k < ng; ++k)
+        {
+            if (ghostSource[k] >= 0) f[nFluid + k] = f[ghostSource[k]];
+        }
+    }
+
+    //- A field's ghost entries from the particles they stand for, here
+    //  and on the other processors (collective in parallel)
+    template<class Type>
+    void toGhosts(List<Type>& f) const
+    {
+        toLocalGhosts(f);
+        halo.exchange(nFluid, nFluid + nGhosts(), f);
     }
 
     //- Every ghost's state from its particle's (translations: the
-    //  velocity is the same, the position shifted)
+    //  velocity is the same, the position shifted); one message per
+    //  processor pair
     void refreshGhosts()
     {
-        const label ng = nGhosts();
-        if (!ng) return;
-        toGhosts(x);
-        for (label k = 0; k < ng; ++k) x[nFluid + k] += ghostShift[k];
-        toGhosts(U); toGhosts(a); toGhosts(rho); toGhosts(p); toGhosts(h);
-        toGhosts(m); toGhosts(id); toGhosts(omega);
+        if (!nGhosts() && !halo.active()) return;
+        auto local = [this](auto& f) { toLocalGhosts(f); };
+        local(x); local(U); local(a); local(rho); local(p); local(h);
+        local(m); local(id); local(omega);
+        halo.exchange(nFluid, nFluid + nGhosts(), x, U, a, rho, p, h, m, id, omega);
+        // Both kinds arrive unshifted
+        for (label k = 0; k < nGhosts(); ++k) x[nFluid + k] += ghostShift[k];
         // Not the carried fields: a solver's own state, read per particle
     }
 
-    //- Ghosts for the fluid particles (after dropGhosts)
+    //- Ghosts for the fluid particles (after dropGhosts): source -1 for
+    //  another processor's, placed by the halo's slots
     void setGhosts(labelList&& source, vectorField&& shift)
     {
         ghostSource = std::move(source);
@@ -174,6 +210,7 @@ public:
         reorder(x); reorder(U); reorder(a); reorder(rho);
         reorder(p); reorder(h); reorder(m); reorder(id);
         if (omega.size() == order.size()) reorder(omega);
+        if (cell.size() == order.size()) reorder(cell);
         for (scalarField& f : carried)
         {
             if (f.size() == order.size()) reorder(f);

@@ -49,7 +49,9 @@ Foam::sphCloud::sphCloud
     soundSpeed_(0),
     fresh_(false),
     domain_(mesh.bounds()),
-    halo_(mesh),
+    wallMesh_(mesh),
+    halo_(wallMesh_()),
+    procHalo_(mesh, [this](const point& p) { return findCell(p); }),
     pressureGradient_
     (
         pressureGradientNames.getOrDefault
@@ -119,7 +121,7 @@ Foam::sphCloud::sphCloud
     );
     viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
     for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
-    boundary_ = boundaryModel::New(dict_.subDict("boundary"), mesh);
+    boundary_ = boundaryModel::New(dict_.subDict("boundary"), wallMesh_());
     boundary_->setPeriodic(halo_);
     if (boundary_->noSlip() && !viscous_.laminar())
     {
@@ -130,13 +132,34 @@ Foam::sphCloud::sphCloud
             << " slip freeSlip)" << exit(FatalIOError);
     }
     smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
-    control_ = controlModel::New(dict_, mesh.time().path()/mesh.time().constant()/"triSurface");
+    control_ = controlModel::New(dict_, mesh.time().globalPath()/mesh.time().constant()/"triSurface");
     if (control_->active() && halo_.active())
     {
         FatalIOErrorInFunction(dict_)
             << "control " << control_->type() << " with cyclic patches: the"
             << " control sums do not see the fluid's periodic images yet"
             << " (valid with cyclic patches: control none)"
+            << exit(FatalIOError);
+    }
+    if (Pstream::parRun() && control_->active())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "control " << control_->type() << " in a parallel run: the"
+            << " control particles are not replicated across processors yet"
+            << " (valid with -parallel: control none; run control cases"
+            << " serial)" << exit(FatalIOError);
+    }
+    if
+    (
+        Pstream::parRun()
+     && (smoothingLength_->type() == "contour" || smoothingLength_->type() == "contourDensity")
+    )
+    {
+        FatalIOErrorInFunction(dict_.subDict("smoothingLength"))
+            << "type " << smoothingLength_->type() << " in a parallel run:"
+            << " its contour sums look up the fluid particle nearest to each"
+            << " skeleton node, which is not reduced across processors yet"
+            << " (valid with -parallel: fixed, adaptiveDensity, gradH)"
             << exit(FatalIOError);
     }
     const scalar restitution = dict_.getOrDefault<scalar>("wallRestitution", 0);
@@ -147,7 +170,7 @@ Foam::sphCloud::sphCloud
             << " the share of the normal speed a particle keeps when it is"
             << " reflected at a wall (default 0)" << exit(FatalIOError);
     }
-    walls_.reset(new wallReflection(mesh, restitution));
+    walls_.reset(new wallReflection(wallMesh_(), restitution));
 
     smoothingLength_->initialise(state_);
     if
@@ -164,7 +187,7 @@ Foam::sphCloud::sphCloud
             << " conservative variable-h form: it needs density summation and"
             << " pressureGradient monaghan" << exit(FatalIOError);
     }
-    if (min(state_.h) <= 0)
+    if (gMin(state_.h) <= 0)
     {
         FatalIOErrorInFunction(dict_)
             << "particles need a positive smoothing length h: give"
@@ -209,7 +232,7 @@ Foam::sphCloud::sphCloud
     // bit for bit)
     fresh_ = gSumMag(state_.a) == 0;
 
-    Info<< "SPH cloud " << cloudName << ": " << state_.size()
+    Info<< "SPH cloud " << cloudName << ": " << nParticles()
         << " fluid particles, " << nBoundary() << " boundary particles, "
         << walls_->nTriangles() << " wall triangles, " << state_.nDim << "D"
         << nl << "    kernel " << kernel_->type()
@@ -258,7 +281,7 @@ void Foam::sphCloud::checkLengths(const scalar dx) const
     // The kernel support must fit in the tank, and the mean h/dx lie where
     // a kernel has neighbours but no runaway cost (sphInit's hByDx range,
     // widened for adapted lengths)
-    const scalar hMean = gAverage(state_.h), hMax = max(state_.h);
+    const scalar hMean = meanH(), hMax = maxH();
     scalar extent = VGREAT;
     for (direction d = 0; d < 3; ++d)
     {
@@ -308,7 +331,7 @@ void Foam::sphCloud::setGeometry()
 void Foam::sphCloud::readState()
 {
     const label n = size();
-    if (n == 0)
+    if (returnReduce(n, sumOp<label>()) == 0)
     {
         FatalErrorInFunction
             << "cloud " << name() << " has no particles at time "
@@ -350,16 +373,30 @@ void Foam::sphCloud::defaultNeighbourSkin(const scalar skin)
 }
 
 
+Foam::scalar Foam::sphCloud::meanH() const
+{
+    const label n = returnReduce(state_.size(), sumOp<label>());
+    return returnReduce(sum(SubList<scalar>(state_.h, state_.size())), sumOp<scalar>())/max(n, 1);
+}
+
+
+Foam::scalar Foam::sphCloud::maxH() const
+{
+    return returnReduce(max(SubList<scalar>(state_.h, state_.size())), maxOp<scalar>());
+}
+
+
 void Foam::sphCloud::updateNeighbours(const bool force)
 {
     sphFluidState& s = state_;
-    const label n = s.size();
-    if (!force && s.xListed.size() == n && s.hListed.size() == n)
+    bool valid = !force && s.xListed.size() == s.size() && s.hListed.size() == s.size();
+    if (valid)
     {
         // A pair listed within (1 + skin) kappa h_ij0 is still complete
         // while 2 max|dx| + kappa max(h - h0) <= skin kappa min(h0): the
         // pair moved at most 2 max|dx| closer and its support grew at most
         // kappa max(h - h0). Shorter h only shrinks the supports.
+        const label n = s.size();
         scalar move2 = 0, grow = 0;
         scalar h0 = s.hb.size() ? min(s.hb) : VGREAT;
         #pragma omp parallel for schedule(static) reduction(max:move2, grow) reduction(min:h0)
@@ -370,24 +407,30 @@ void Foam::sphCloud::updateNeighbours(const bool force)
             h0 = min(h0, s.hListed[i]);
         }
         const scalar kappa = sphKernel::kappa;
-        if (2*Foam::sqrt(move2) + kappa*grow <= neighbourSkin_*kappa*h0)
-        {
-            // The ghosts follow their particles
-            s.refreshGhosts();
-            return;
-        }
+        valid = 2*Foam::sqrt(move2) + kappa*grow <= neighbourSkin_*kappa*h0;
+    }
+    // Every processor builds together: the halo's messages are collective
+    if (Pstream::parRun()) reduce(valid, andOp<bool>());
+    if (valid)
+    {
+        // The ghosts follow their particles
+        s.refreshGhosts();
+        return;
     }
 
-    // Particles that crossed a cyclic plane re-enter through its partner
+    // Particles that crossed a cyclic plane re-enter through its partner;
+    // those that left this processor's cells move to their new processor
     s.dropGhosts();
     halo_.wrap(s.x);
+    procHalo_.migrate(s);
+    const label n = s.size();
 
     // Cells sized for the mean support: a short kernel scans few cells, a
     // long one as many as it needs (cellGrid)
-    grid_.reset(domain_, s.listKappa*average(s.h), mesh_.solutionD());
+    grid_.reset(domain_, s.listKappa*meanH(), mesh_.solutionD());
     s.permute(grid_.sort(s.x));
     grid_.pairs(s.x, s.h, s.listKappa, s.fluidNbr);
-    if (halo_.active())
+    if (halo_.active() || procHalo_.active())
     {
         addGhosts();
     }
@@ -406,17 +449,51 @@ void Foam::sphCloud::addGhosts()
 {
     sphFluidState& s = state_;
     const label n = s.size();
+    const scalar reach = s.listKappa*maxH();
     labelList source;
     vectorField shift;
-    halo_.images(SubList<point>(s.x, n), s.listKappa*max(s.h), source, shift);
-    if (source.empty()) return;
+    halo_.images(SubList<point>(s.x, n), reach, source, shift);
+
+    // Other processors' particles within reach of these (a wall model
+    // that extrapolates the fluid to its particles reads farther)
+    labelListList send;
+    labelList recvStart;
+    pointField xRecv;
+    vectorField shiftRecv;
+    if (procHalo_.active())
+    {
+        procHalo_.refer
+        (
+            s, source, shift, boundary_->haloLayers()*reach,
+            send, recvStart, xRecv, shiftRecv
+        );
+    }
+    const label nLocal = source.size(), ng = nLocal + xRecv.size();
+    if (!ng && !procHalo_.active()) return;
 
     // Ghosts in the cell order of their own grid, so the search streams
-    pointField xg(source.size());
+    pointField xg(ng);
     forAll(source, k) xg[k] = s.x[source[k]] + shift[k];
-    ghostGrid_.reset(boundBox(xg), s.listKappa*average(s.h), mesh_.solutionD());
-    const labelList order(ghostGrid_.sort(xg));
-    s.setGhosts(labelList(UIndirectList<label>(source, order)), vectorField(shift, order));
+    forAll(xRecv, k) xg[nLocal + k] = xRecv[k];
+    labelList order;
+    const scalar support = s.listKappa*meanH();
+    if (ng)
+    {
+        ghostGrid_.reset(boundBox(xg, false), support, mesh_.solutionD());
+        order = ghostGrid_.sort(xg);
+    }
+    labelList ghostSource(ng), recvSlot(xRecv.size());
+    vectorField ghostShift(ng);
+    forAll(order, k)
+    {
+        const label c = order[k];
+        ghostSource[k] = c < nLocal ? source[c] : -1;
+        ghostShift[k] = c < nLocal ? shift[c] : shiftRecv[c - nLocal];
+        if (c >= nLocal) recvSlot[c - nLocal] = k;
+    }
+    s.halo.set(std::move(send), std::move(recvStart), std::move(recvSlot));
+    s.setGhosts(std::move(ghostSource), std::move(ghostShift));
+    if (!ng) return;
 
     // Pairs from each particle to the ghosts, within kappa max(h_i, h_j)
     // like the fluid's own
@@ -424,8 +501,8 @@ void Foam::sphCloud::addGhosts()
     ghostGrid_.neighbours
     (
         pointField(SubList<point>(s.x, n)), scalarField(SubList<scalar>(s.h, n)),
-        pointField(SubList<point>(s.x, s.nGhosts(), n)),
-        scalarField(SubList<scalar>(s.h, s.nGhosts(), n)),
+        pointField(SubList<point>(s.x, ng, n)),
+        scalarField(SubList<scalar>(s.h, ng, n)),
         s.listKappa, false, toGhosts
     );
     cellGrid::append(s.fluidNbr, toGhosts, n);
@@ -882,16 +959,16 @@ Foam::scalar Foam::sphCloud::maxDensityError() const
     // Compression only: a summation density is deficient at a free surface
     // by construction, which says nothing about the solver's accuracy
     scalar e = 0;
-    for (const scalar rho : state_.rho) e = max(e, rho/rho0 - 1);
-    return e;
+    for (label i = 0; i < state_.size(); ++i) e = max(e, state_.rho[i]/rho0 - 1);
+    return returnReduce(e, maxOp<scalar>());
 }
 
 
 Foam::scalar Foam::sphCloud::maxSpeed() const
 {
     scalar v2 = 0;
-    for (const vector& U : state_.U) v2 = max(v2, magSqr(U));
-    return Foam::sqrt(v2);
+    for (label i = 0; i < state_.size(); ++i) v2 = max(v2, magSqr(state_.U[i]));
+    return Foam::sqrt(returnReduce(v2, maxOp<scalar>()));
 }
 
 
@@ -899,5 +976,5 @@ Foam::scalar Foam::sphCloud::kineticEnergy() const
 {
     scalar ke = 0;
     for (label i = 0; i < state_.size(); ++i) ke += 0.5*state_.m[i]*magSqr(state_.U[i]);
-    return ke;
+    return returnReduce(ke, sumOp<scalar>());
 }

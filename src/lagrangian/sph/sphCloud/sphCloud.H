@@ -55,6 +55,8 @@ SourceFiles
 #include "clockValue.H"
 #include "wallReflection.H"
 #include "periodicHalo.H"
+#include "processorHalo.H"
+#include "wallMesh.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 
@@ -95,8 +97,17 @@ private:
     boundBox domain_;
     cellGrid grid_;
 
-    //- Cyclic patches: the fluid's periodic images (ghosts) and their grid
+    //- The whole case's mesh (parallel: the undecomposed one), for the
+    //  walls and the cyclic planes
+    wallMesh wallMesh_;
+
+    //- Cyclic patches: the fluid's periodic images (ghosts)
     periodicHalo halo_;
+
+    //- Parallel: migration and the other processors' particles (ghosts)
+    processorHalo procHalo_;
+
+    //- The grid of all ghosts
     cellGrid ghostGrid_;
 
     autoPtr<sphKernel> kernel_;
@@ -143,9 +154,9 @@ private:
     //- Wall seconds spent in the control model (its cost, printed)
     scalar controlSeconds_;
 
-    //- The state indices of the particles last stored (those in the mesh),
-    //  so carried fields are written for the same particles
-    labelList stored_;
+    //- The carried fields of the particles last stored (those in the
+    //  mesh, after a parallel run's migration), written with them
+    HashTable<scalarField> storedCarried_;
 
     // Private member functions
 
@@ -172,9 +183,14 @@ private:
         //  particle has moved half the skin since they were built
         void updateNeighbours(const bool force = false);
 
-        //- The fluid's periodic images as ghosts, and each particle's
-        //  ghost neighbours after its own (at a list build)
+        //- The fluid's periodic images and other processors' particles
+        //  within reach as ghosts, and each particle's ghost neighbours
+        //  after its own (at a list build)
         void addGhosts();
+
+        //- Global mean and max of h over the fluid (all processors)
+        scalar meanH() const;
+        scalar maxH() const;
 
         //- Sum_j m_j W_ij (+ walls) into a new field, where select(i)
         //  holds (empty: everywhere; elsewhere 0); with pairGradients also
@@ -274,7 +290,7 @@ public:
         bool freshStart() const { return fresh_; }
         const controlModel& control() const { return *control_; }
         label nDim() const { return state_.nDim; }
-        label nLost() const { return nLost_; }
+        label nLost() const { return returnReduce(nLost_, sumOp<label>()); }
         label nListBuilds() const { return nListBuilds_; }
         scalar controlSeconds() const { return controlSeconds_; }
 
@@ -350,8 +366,17 @@ public:
 
         //- max|U| over the fluid particles
         scalar maxSpeed() const;
-        scalar totalMass() const { return state_.totalMass(); }
+        scalar totalMass() const { return returnReduce(state_.totalMass(), sumOp<scalar>()); }
+
+        //- Fluid particles on all processors
+        label nParticles() const { return returnReduce(state_.size(), sumOp<label>()); }
         label nBoundary() const { return state_.xb.size(); }
+
+        //- Parallel: ghosts from other processors here, values sent per
+        //  exchange (all processors), particles migrated so far
+        label nHalo() const { return returnReduce(state_.halo.nReceived(), sumOp<label>()); }
+        label nMigrated() const { return returnReduce(procHalo_.nMigrated(), sumOp<label>()); }
+        double haloBytes() const { return returnReduce(state_.halo.bytesSent(), sumOp<double>()); }
 
 
     // I-O

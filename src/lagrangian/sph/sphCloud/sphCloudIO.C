@@ -29,13 +29,39 @@ Foam::label Foam::sphCloud::findCell(const point& p) const
 void Foam::sphCloud::storeParticles()
 {
     clear();
-    const sphFluidState& s = state_;
-    const label n = s.size();
+    // The ghosts as the fluid now is (a solver may have set p since), for
+    // the mesh fields written with the particles
+    state_.refreshGhosts();
 
+    // The fluid's fields (no ghosts), so a parallel run can move the
+    // particles that left this processor's cells since the last list
+    // build to the processor that writes them, leaving the state as it is
+    sphFluidState out;
+    {
+        const sphFluidState& s = state_;
+        const label n = s.size();
+        out.nFluid = n;
+        out.x = SubField<point>(s.x, n);
+        out.U = SubField<vector>(s.U, n);
+        out.a = SubField<vector>(s.a, n);
+        out.rho = SubField<scalar>(s.rho, n);
+        out.p = SubField<scalar>(s.p, n);
+        out.h = SubField<scalar>(s.h, n);
+        out.m = SubField<scalar>(s.m, n);
+        out.id = SubList<label>(s.id, n);
+        if (s.cell.size() == n) out.cell = s.cell;
+        forAllConstIters(s.carried, iter)
+        {
+            out.carried.set(iter.key(), scalarField(SubField<scalar>(iter.val(), n)));
+        }
+    }
     // A particle past a cyclic plane (since the last list build) is
     // written where it re-enters
-    pointField x(SubList<point>(s.x, n));
-    halo_.wrap(x);
+    halo_.wrap(out.x);
+    procHalo_.migrate(out);
+    const sphFluidState& s = out;
+    const label n = s.size();
+    const pointField& x = s.x;
 
     // Cell, tet and barycentric coordinates of every particle, found in
     // parallel; the lazily built searches and addressing come first
@@ -48,7 +74,7 @@ void Foam::sphCloud::storeParticles()
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        celli[i] = findCell(x[i]);
+        celli[i] = s.cell.size() == n ? s.cell[i] : findCell(x[i]);
         if (celli[i] >= 0)
         {
             mesh_.findTetFacePt(celli[i], x[i], tetFacei[i], tetPti[i]);
@@ -85,7 +111,11 @@ void Foam::sphCloud::storeParticles()
         p->origId() = s.id[i];
         addParticle(p);
     }
-    stored_.transfer(stored);
+    storedCarried_.clear();
+    forAllConstIters(s.carried, iter)
+    {
+        storedCarried_.set(iter.key(), scalarField(iter.val(), stored));
+    }
     if (lost.size())
     {
         nLost_ += lost.size();
@@ -108,13 +138,13 @@ void Foam::sphCloud::writeFields() const
 
 void Foam::sphCloud::writeCarried() const
 {
-    forAllConstIters(state_.carried, iter)
+    forAllConstIters(storedCarried_, iter)
     {
         IOField<scalar>
         (
             fieldIOobject(iter.key(), IOobject::NO_READ),
-            scalarField(iter.val(), stored_)
-        ).write();
+            iter.val()
+        ).write(iter.val().size() > 0);
     }
 }
 
@@ -182,25 +212,27 @@ void Foam::sphCloud::writeEulerian() const
     const sphFluidState& s = state_;
     const sphKernelTable& W = *W_;
     // The particles have moved less than the lists' skin since the sort
-    const scalar reach = s.listKappa*max(s.h);
+    // (h over all processors: one may own no particles)
+    const scalar reach = s.listKappa*maxH();
     #pragma omp parallel for schedule(static)
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {
         const point& c = C[celli];
         scalar a = 0, pc = 0;
         vector Uc(Zero);
-        grid_.forEachNear
-        (
-            c,
-            reach,
-            [&](const label j)
-            {
-                const scalar w = s.m[j]/s.rho[j]*W.W(mag(c - s.x[j]), s.h[j]);
-                a += w;
-                Uc += w*s.U[j];
-                pc += w*s.p[j];
-            }
-        );
+        const auto add = [&](const label j)
+        {
+            const scalar w = s.m[j]/s.rho[j]*W.W(mag(c - s.x[j]), s.h[j]);
+            a += w;
+            Uc += w*s.U[j];
+            pc += w*s.p[j];
+        };
+        grid_.forEachNear(c, reach, add);
+        // The ghosts: periodic images and other processors' particles
+        if (s.nGhosts())
+        {
+            ghostGrid_.forEachNear(c, reach, [&](const label k) { add(s.size() + k); });
+        }
         alpha[celli] = min(a, scalar(1));
         if (a > SMALL)
         {

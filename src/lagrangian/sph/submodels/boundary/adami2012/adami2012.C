@@ -31,7 +31,7 @@ void Foam::boundaryModels::adami2012::initialise
 )
 {
     const scalar dx = spacing(fluidSpacing);
-    const scalar h = max(s.h);
+    const scalar h = gMax(SubList<scalar>(s.h, s.size()));
     const scalar support = sphKernel::kappa*h;
     checkMemory(dx, support, s.nDim);
     setParticles(s, wallSampler::layers(mesh_, dx, support, s.emptyDir, s.midPlane));

@@ -78,6 +78,10 @@ public:
 
     adami2012(const dictionary& dict, const polyMesh& mesh);
 
+    //- The wall pressure is extrapolated from the fluid around each
+    //  wall particle
+    virtual label haloLayers() const { return 2; }
+
     virtual void initialise
     (
         sphFluidState& s,

@@ -34,7 +34,7 @@ void Foam::boundaryModels::akinci2012::initialise
     const scalar dx = spacing(fluidSpacing);
     checkMemory(dx, 0, s.nDim);
     setParticles(s, wallSampler::sample(mesh_, dx, s.emptyDir, s.midPlane));
-    const scalar h = s.hb.size() ? s.hb[0] : max(s.h);
+    const scalar h = s.hb.size() ? s.hb[0] : gMax(SubList<scalar>(s.h, s.size()));
 
     neighbourList self;
     grid_.neighbours(s.xb, s.hb, s.xb, s.hb, sphKernel::kappa, false, self);

@@ -67,6 +67,12 @@ public:
     //- Whether the walls hold the fluid by viscosity (slip noSlip)
     virtual bool noSlip() const { return false; }
 
+    //- How many kernel supports from a processor's particles its ghosts
+    //  must reach: 2 where the wall particles take their state from the
+    //  fluid around them (a wall particle of a particle here reads fluid
+    //  one support farther)
+    virtual label haloLayers() const { return 1; }
+
     //- The cyclic planes to image boundary particles through (before
     //  initialise)
     void setPeriodic(const periodicHalo& halo) { periodic_ = &halo; }

@@ -69,7 +69,7 @@ void Foam::boundaryParticleModel::setParticles
     const pointField& xb
 )
 {
-    const scalar h = max(s.h);
+    const scalar h = gMax(SubList<scalar>(s.h, s.size()));
     grid_.reset(mesh_.bounds(), s.listKappa*h, mesh_.solutionD());
     // Images through cyclic planes: the fluid by a periodic end of a wall
     // sees the wall continue (they lie in the grid's edge cells)

@@ -87,6 +87,9 @@ public:
 
     virtual bool noSlip() const { return slip_ == slipCondition::noSlip; }
 
+    //- No-slip extrapolates the fluid's velocity to the wall particles
+    virtual label haloLayers() const { return noSlip() ? 2 : 1; }
+
     virtual void addViscousAcceleration
     (
         const sphFluidState& s,

@@ -104,6 +104,7 @@ void Foam::densityDiffusionModel::addPairTerms
     {
         scalar top = GREAT;
         for (label i = 0; i < n; ++i) top = min(top, g & s.x[i]);
+        reduce(top, minOp<scalar>());
         rhoH.setSize(n);
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)

@@ -47,7 +47,10 @@ Foam::label Foam::implicitSolver::projectedJacobi
             dp[i] = pNew - p[i];
             sumE += p[i] > 0 && !monotone ? mag(e) : e0;
         }
-        finalError = sumE/max(n, 1)/rho0;
+        // Over every processor: all stop at the same iteration
+        finalError =
+            returnReduce(sumE, sumOp<scalar>())
+           /max(returnReduce(n, sumOp<label>()), label(1))/rho0;
         if (!std::isfinite(finalError) || finalError > divergedError)
         {
             return it;

@@ -48,6 +48,9 @@ Foam::scalar Foam::stepLimits::maxDeltaT
         v2Max = max(v2Max, magSqr(s.U[i]));
         a2Max = max(a2Max, magSqr(s.a[i]));
     }
+    reduce(hMin, minOp<scalar>());
+    reduce(v2Max, maxOp<scalar>());
+    reduce(a2Max, maxOp<scalar>());
     const scalar speed = c + sqrt(v2Max);
     scalar dt = speed > 0 ? CFL_*hMin/speed : GREAT;
     if (a2Max > 0) dt = min(dt, forceFactor_*sqrt(hMin/sqrt(a2Max)));

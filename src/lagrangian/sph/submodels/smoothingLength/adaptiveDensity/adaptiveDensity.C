@@ -1,6 +1,7 @@
 #include "adaptiveDensity.H"
 #include "addToRunTimeSelectionTable.H"
 #include <algorithm>
+#include "SubField.H"
 
 namespace Foam
 {
@@ -51,6 +52,10 @@ Foam::smoothingLengthModels::adaptiveDensity::adaptiveDensity
     if (hMin_ <= 0 || hMax_ < hMin_) fail("need 0 < hMin <= hMax");
     if (interval_ < 1) fail("interval must be >= 1 (steps between adaptations)");
     if (gate_ < 0) fail("gate must be >= 0 (0: adapt everywhere)");
+    if (trim_ > 0 && Pstream::parRun())
+    {
+        fail("trim > 0 in a parallel run: the trimmed mean needs a global sort (valid with -parallel: trim 0)");
+    }
 }
 
 
@@ -76,7 +81,10 @@ Foam::scalar Foam::smoothingLengthModels::adaptiveDensity::meanDensity
     {
         sum += mean == meanType::geometric ? Foam::log(r[i]) : r[i];
     }
-    const scalar avg = sum/max(n - 2*cut, label(1));
+    // Over every processor's particles (trim is 0 in parallel)
+    const scalar avg =
+        returnReduce(sum, sumOp<scalar>())
+       /max(returnReduce(n - 2*cut, sumOp<label>()), label(1));
     return mean == meanType::geometric ? Foam::exp(avg) : avg;
 }
 
@@ -111,17 +119,17 @@ bool Foam::smoothingLengthModels::adaptiveDensity::correct
 {
     if (calls_++ % interval_) return false;
 
-    if (gate_ > 0 && min(s.rho) > 0)
+    if (gate_ > 0 && gMin(SubList<scalar>(s.rho, s.size())) > 0)
     {
         // Only where the density is below gate times the mean: the bulk
         // keeps h0 and costs no pilot sum
-        const scalar g = meanDensity(s.rho, mean_, trim_);
+        const scalar g = meanDensity(scalarField(SubField<scalar>(s.rho, s.size())), mean_, trim_);
         const scalar rhoGate = gate_*g;
         const selector sparse = [&s, rhoGate](label i) { return s.rho[i] < rhoGate; };
         s.h = h0_;
         const tmp<scalarField> trho = density(sparse, nullptr);
         const scalarField& rhoPilot = trho();
-        forAll(s.h, i)
+        for (label i = 0; i < s.size(); ++i)
         {
             if (sparse(i))
             {
