@@ -174,7 +174,8 @@ int main(int argc, char *argv[])
         Info<< "Parallel: " << Pstream::nProcs() << " processors, halo "
             << cloud.nHalo() << " ghosts (" << 100.0*cloud.nHalo()/max(nParticles, 1)
             << " % of the particles) at the last list build, "
-            << cloud.haloBytes()/max(step, 1) << " bytes sent per step, "
+            << cloud.haloBytes()/max(step, 1) << " bytes sent per step in "
+            << scalar(cloud.haloExchanges())/max(step, 1) << " exchanges, "
             << cloud.nMigrated() << " particles migrated" << nl;
     }
     solver->summary(Info);

@@ -33,8 +33,9 @@ class haloExchange
     //- The ghost slot of each value received, processors in order
     labelList recvSlot_;
 
-    //- Bytes this processor sent since the counter was last reset
+    //- Bytes this processor sent, and exchanges made, since the start
     mutable double bytesSent_ = 0;
+    mutable label nExchanges_ = 0;
 
     template<class Type>
     void pack(UOPstream& os, const labelList& send, const label nFluid, const List<Type>& f) const
@@ -92,7 +93,7 @@ public:
     }
 
     double bytesSent() const { return bytesSent_; }
-    void resetBytes() const { bytesSent_ = 0; }
+    label nExchanges() const { return nExchanges_; }
 
     //- Send each field's referred values; write those received at
     //  f[nFluid + slot], f sized nAll (fluid + ghosts) first
@@ -100,6 +101,7 @@ public:
     void exchange(const label nFluid, const label nAll, Fields&... f) const
     {
         if (!active()) return;
+        ++nExchanges_;
         PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
         forAll(send_, proci)
         {

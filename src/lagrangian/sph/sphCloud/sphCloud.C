@@ -70,6 +70,7 @@ Foam::sphCloud::sphCloud
             dict_.subOrEmptyDict("densityDiffusion"), dict_
         )
     ),
+    shifting_(shiftingModel::New(dict_.subOrEmptyDict("shifting"))),
     neighbourSkin_(0),
     eulerianOutput_(dict_.getOrDefault<bool>("eulerianOutput", false)),
     dampingEndTime_(0),
@@ -240,6 +241,7 @@ Foam::sphCloud::sphCloud
         << ", viscosity models " << viscosity_.size()
         << ", boundary " << boundary_->type()
         << ", smoothingLength " << smoothingLength_->type() << endl;
+    shifting_->describe(Info);
 }
 
 
@@ -845,7 +847,7 @@ void Foam::sphCloud::accelerations(const bool pressure)
 
 void Foam::sphCloud::pressureAccelerations(vectorField& a)
 {
-    state_.refreshGhosts();
+    // The ghosts are as correctWalls left them (the solver's order)
     a.setSize(state_.size());
     a = Zero;
     // No viscous coefficients: the pair pass sums the pressure term alone
@@ -944,6 +946,24 @@ void Foam::sphCloud::finishStep(const scalar dt, const scalar lastKick)
     if (mesh_.time().value() <= dampingEndTime_)
     {
         state_.U *= exp(-dt/dampingTimeScale_);
+    }
+
+    if (shifting_->active())
+    {
+        // On the lists and pair gradients of the step's end; a shift that
+        // would cross a wall is reflected like a drift
+        vectorField dr;
+        shifting_->shifts(state_, *W_, dt, rho0_, boundary_->active(), dr);
+        vectorField U(state_.U);
+        const wallReflection& walls = *walls_;
+        const label n = state_.size();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            point xNew = state_.x[i] + dr[i];
+            walls.constrain(state_.x[i], xNew, U[i]);
+            state_.x[i] = xNew;
+        }
     }
 
     if (mesh_.time().writeTime())

@@ -50,6 +50,7 @@ SourceFiles
 #include "viscosityModel.H"
 #include "boundaryModel.H"
 #include "densityDiffusionModel.H"
+#include "shiftingModel.H"
 #include "smoothingLengthModel.H"
 #include "controlModel.H"
 #include "clockValue.H"
@@ -130,6 +131,9 @@ private:
 
     //- delta-SPH diffusion in the continuity equation (`none` by default)
     autoPtr<densityDiffusionModel> densityDiffusion_;
+
+    //- Particle shifting at the end of each step (`none` by default)
+    autoPtr<shiftingModel> shifting_;
 
     //- Verlet skin: the neighbour lists reach (1 + skin) times the kernel
     //  support and are rebuilt only when motion and growth of h could have
@@ -323,7 +327,8 @@ public:
         void accelerations(const bool pressure);
 
         //- a = the pressure and wall-pressure accelerations of the current
-        //  p alone (an implicit solver's iterations: p an increment)
+        //  p alone (an implicit solver's iterations: p an increment), right
+        //  after correctWalls (which brought the ghosts up to date)
         void pressureAccelerations(vectorField& a);
 
         //- The solver's per-particle field `name`, carried through
@@ -336,8 +341,8 @@ public:
         //  (+ walls), on the current lists and pair gradients
         void densityRate(scalarField& drhodt);
 
-        //- The end of a step: control's velocity constraint, damping, the
-        //  particles stored at write times. lastKick: the time the step's
+        //- The end of a step: control's velocity constraint, damping,
+        //  shifting, the particles stored at write times. lastKick: the time the step's
         //  last kick gave s.a (leapfrog dt/2; 0 if s.a is not in U yet)
         void finishStep(const scalar dt, const scalar lastKick);
 
@@ -377,6 +382,7 @@ public:
         label nHalo() const { return returnReduce(state_.halo.nReceived(), sumOp<label>()); }
         label nMigrated() const { return returnReduce(procHalo_.nMigrated(), sumOp<label>()); }
         double haloBytes() const { return returnReduce(state_.halo.bytesSent(), sumOp<double>()); }
+        label haloExchanges() const { return state_.halo.nExchanges(); }
 
 
     // I-O
