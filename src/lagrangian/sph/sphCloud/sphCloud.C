@@ -947,28 +947,29 @@ void Foam::sphCloud::finishStep(const scalar dt, const scalar lastKick)
     {
         state_.U *= exp(-dt/dampingTimeScale_);
     }
-
-    if (shifting_->active())
-    {
-        // On the lists and pair gradients of the step's end; a shift that
-        // would cross a wall is reflected like a drift
-        vectorField dr;
-        shifting_->shifts(state_, *W_, dt, rho0_, boundary_->active(), dr);
-        vectorField U(state_.U);
-        const wallReflection& walls = *walls_;
-        const label n = state_.size();
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            point xNew = state_.x[i] + dr[i];
-            walls.constrain(state_.x[i], xNew, U[i]);
-            state_.x[i] = xNew;
-        }
-    }
-
     if (mesh_.time().writeTime())
     {
         storeParticles();
+    }
+}
+
+
+void Foam::sphCloud::shift(const scalar dt)
+{
+    if (!shifting_->active()) return;
+    // On the current lists and pair gradients; a shift that would cross a
+    // wall is reflected like a drift
+    vectorField dr;
+    shifting_->shifts(state_, *W_, dt, rho0_, boundary_->active(), dr);
+    vectorField U(state_.U);
+    const wallReflection& walls = *walls_;
+    const label n = state_.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        point xNew = state_.x[i] + dr[i];
+        walls.constrain(state_.x[i], xNew, U[i]);
+        state_.x[i] = xNew;
     }
 }
 

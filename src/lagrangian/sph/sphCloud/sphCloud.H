@@ -341,10 +341,18 @@ public:
         //  (+ walls), on the current lists and pair gradients
         void densityRate(scalarField& drhodt);
 
-        //- The end of a step: control's velocity constraint, damping,
-        //  shifting, the particles stored at write times. lastKick: the time the step's
+        //- The end of a step: control's velocity constraint, damping, the
+        //  particles stored at write times. lastKick: the time the step's
         //  last kick gave s.a (leapfrog dt/2; 0 if s.a is not in U yet)
         void finishStep(const scalar dt, const scalar lastKick);
+
+        //- The shifting model's shift of every fluid particle for a step
+        //  dt, on the current lists (the solver calls it where its step
+        //  allows; the density is then the pre-shift one until the next
+        //  estimate)
+        void shift(const scalar dt);
+
+        bool shifting() const { return shifting_->active(); }
 
         //- Velocity update v += dt a
         void kick(const scalar dt);

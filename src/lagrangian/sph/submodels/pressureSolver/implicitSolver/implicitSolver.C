@@ -311,6 +311,12 @@ void Foam::implicitSolver::step(const scalar dt)
     computeFactor();
     s.p = *pDensity_;
     if (pDivergence_) s.p += *pDivergence_;
+    // Shifted on the step's fresh lists; the next solves start from the
+    // density and factors before the shift. Summing them again at the
+    // shifted positions was tried: it costs a density pass and the
+    // Taylor-Green decay rate at 50^2 went from -2.1 % to +67 % off (the
+    // solves then work against the shift)
+    cloud_.shift(dt);
     // s.a holds the non-pressure accelerations of the kick, already in U
     cloud_.finishStep(dt, 0);
 }

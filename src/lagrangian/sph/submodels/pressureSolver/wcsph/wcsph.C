@@ -60,6 +60,8 @@ Foam::scalar Foam::pressureSolvers::wcsph::maxDeltaT() const
 void Foam::pressureSolvers::wcsph::step(const scalar dt)
 {
     integrator_->step(*this, dt);
+    // The next step's density is summed at the shifted positions
+    cloud_.shift(dt);
     cloud_.finishStep(dt, integrator_->lastKick(dt));
 }
 
