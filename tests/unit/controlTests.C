@@ -1,4 +1,13 @@
 /*---------------------------------------------------------------------------*\
+    sphFoam: controllable SPH fluids for OpenFOAM
+    Copyright (C) 2026 The sphFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of sphFoam, free software under the GNU General
+    Public License version 3 or (at your option) any later version, as
+    published by the Free Software Foundation, like the OpenFOAM it links
+    to. It comes without any warranty; see LICENSE.
+
     Control: the minimum-cost assignment against brute force over every
     permutation on random small sets; the key-frame matching rule (split,
     merge: every node of both frames used); the path-line control's arc

@@ -1,4 +1,13 @@
 /*---------------------------------------------------------------------------*\
+    sphFoam: controllable SPH fluids for OpenFOAM
+    Copyright (C) 2026 The sphFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of sphFoam, free software under the GNU General
+    Public License version 3 or (at your option) any later version, as
+    published by the Free Software Foundation, like the OpenFOAM it links
+    to. It comes without any warranty; see LICENSE.
+
     Particle shifting (shifting family, lind2012) on a 2D lattice with free
     edges, moving at U = 1 m/s, against what Fickian shifting must do:
     - a particle displaced from its lattice site is shifted back toward it

@@ -1,4 +1,13 @@
 /*---------------------------------------------------------------------------*\
+    sphFoam: controllable SPH fluids for OpenFOAM
+    Copyright (C) 2026 The sphFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of sphFoam, free software under the GNU General
+    Public License version 3 or (at your option) any later version, as
+    published by the Free Software Foundation, like the OpenFOAM it links
+    to. It comes without any warranty; see LICENSE.
+
     wallReflection tests on a one-cell box [0,1]^3 whose six faces are walls:
     a move that stays inside is untouched; a move that leaves is mirrored in
     every wall it crosses (x -> -x below 0, 2 - x above 1) and each crossed

@@ -43,6 +43,8 @@ if meshFiles:
     ColorBy(d, ('CELLS', 'alpha.water'))
     d.LookupTable = GetColorTransferFunction('alpha.water')
     d.LookupTable.ApplyPreset('Blues', True)
+    # The preset runs dark to light: water (alpha 1) dark blue, air light
+    d.LookupTable.InvertTransferFunction()
     d.LookupTable.RescaleTransferFunction(0, 1)
 # Lift the mid-plane particles in front of the slab's front face
 lifted = Transform(Input=cloud)
