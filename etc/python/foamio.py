@@ -1,15 +1,18 @@
-"""Readers for OpenFOAM ascii case data, shared by the tutorials and tests.
+"""Readers for OpenFOAM case data, shared by the tutorials and tests.
 
 time_dirs(case)               numeric time directories, sorted
-read_internal_field(path)     internalField of a vol field
-read_positions(path)          (n, 3) particle positions (old ascii format)
-read_cloud_field(path)        an ascii IOField of a cloud (scalars/vectors)
+read_internal_field(path)     internalField of an ascii vol field
+read_positions(path)          (n, 3) particle positions (old format; ascii or binary)
+read_cloud_field(path)        an IOField of a cloud (scalars/vectors/labels; ascii or binary)
 read_probes(case, field)      postProcessing/probes/*/field, SPH or OpenFOAM's own
+foam_value(path, entry)       a dictionary entry's words, through OpenFOAM's foamDictionary
+foam_keywords(path, entry)    the keywords of a dictionary or sub-dictionary (foamDictionary)
 write_csv(path, rows, cols)   the scripts' result tables
 """
 import csv
 import os
 import re
+import subprocess
 
 import numpy as np
 
@@ -73,8 +76,54 @@ def read_internal_field(path, ncomp=1, ncells=None):
     return vals[:n * ncomp].reshape(n, ncomp).squeeze()
 
 
+def _binary(path):
+    """The file's bytes when its FoamFile header says `format binary;`, else
+    None, and the header's class and the label/scalar sizes of its arch."""
+    raw = open(path, 'rb').read()
+    head = raw[:raw.find(b'}') + 1].decode('ascii', 'replace')
+    if not re.search(r'format\s+binary\s*;', head):
+        return None, None, (4, 8)
+    cls = re.search(r'class\s+([^;]+);', head)
+    label = re.search(r'label=(\d+)', head)
+    scalar = re.search(r'scalar=(\d+)', head)
+    sizes = (int(label.group(1)) // 8 if label else 4, int(scalar.group(1)) // 8 if scalar else 8)
+    return raw, cls.group(1).strip() if cls else '', sizes
+
+
+def _binary_count(raw):
+    """The list size after the header and its '(' : (n, index after '(')."""
+    m = re.compile(rb'\}\s*(?://[^\n]*\s*)*(\d+)\s*\(').search(raw)
+    if not m:
+        return 0, None
+    return int(m.group(1)), m.end()
+
+
+def foam_value(path, entry):
+    """The words of a dictionary entry (a/b for sub-dictionaries), read by
+    OpenFOAM's own parser: foamDictionary -entry ENTRY -value."""
+    return subprocess.run(['foamDictionary', path, '-entry', entry, '-value'],
+                          capture_output=True, text=True, check=True).stdout.split()
+
+
+def foam_keywords(path, entry=None):
+    """The keywords of the dictionary at path, or of its sub-dictionary
+    entry: foamDictionary [-entry ENTRY] -keywords."""
+    cmd = ['foamDictionary', path] + (['-entry', entry] if entry else []) + ['-keywords']
+    return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.split()
+
+
 def read_positions(path):
-    """(n, 3) particle positions from an old-format ascii positions file."""
+    """(n, 3) particle positions from an old-format positions file, ascii or
+    binary (each particle's position and cell in a raw block of its own)."""
+    raw, _, (lsize, ssize) = _binary(path)
+    if raw is not None:
+        n, i = _binary_count(raw)
+        x = np.zeros((n, 3))
+        for k in range(n):
+            i = raw.index(b'(', i) + 1
+            x[k] = np.frombuffer(raw, dtype=f'<f{ssize}', count=3, offset=i)
+            i += 3 * ssize + lsize + 1     # the block's position, cell and ')'
+        return x
     with open(path) as f:
         text = f.read()
     m = re.search(r'\}\s*(?://[^\n]*\s*)*(\d+)\s*\(', text)  # after FoamFile
@@ -90,7 +139,18 @@ def read_positions(path):
 
 
 def read_cloud_field(path):
-    """Values of an ascii cloud IOField: (n,) scalars or (n, 3) vectors."""
+    """Values of a cloud IOField: (n,) scalars or labels, or (n, 3)
+    vectors; ascii or binary."""
+    raw, cls, (lsize, ssize) = _binary(path)
+    if raw is not None:
+        n, i = _binary_count(raw)
+        if n == 0:
+            return np.zeros(0)
+        if cls.startswith('label'):
+            return np.frombuffer(raw, dtype=f'<i{lsize}', count=n, offset=i).astype(float)
+        ncomp = 3 if cls.startswith('vector') else 1
+        v = np.frombuffer(raw, dtype=f'<f{ssize}', count=n * ncomp, offset=i)
+        return v.reshape(n, 3) if ncomp == 3 else v.copy()
     with open(path) as f:
         text = f.read()
     m = re.search(r'\}\s*(?://[^\n]*\s*)*(\d+)\s*([({])', text)

@@ -15,6 +15,7 @@ itself: loops = edges - nodes + connected components.
 import os
 import re
 import struct
+import subprocess
 import sys
 
 import numpy as np
@@ -27,6 +28,7 @@ from matplotlib.lines import Line2D
 PROJECT = os.environ.get('SPH_PROJECT_DIR', os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
 sys.path.insert(0, os.path.join(PROJECT, 'etc', 'python'))
 from analysis import components  # noqa: E402
+from foamio import foam_value, foam_keywords  # noqa: E402
 
 # skeleton::nodeType numbering in the VTK 'type' scalar
 TYPES = {0: ('end', 'tab:red'), 1: ('regular', 'tab:blue'),
@@ -74,12 +76,18 @@ def read_stl(path):
 
 
 def skeleton_entries(case):
-    """(name, surface file) of each skeletonDict entry, in order; entries
-    without nested braces (one line each, as in this tutorial)."""
-    with open(os.path.join(case, 'system', 'skeletonDict')) as f:
-        text = re.sub(r'//.*', '', f.read())
-    return [(m.group(1), m.group(3)) for m in re.finditer(
-        r'(\w+)\s*\{([^{}]*?\bsurface\s+"?([^;"\s]+)"?\s*;[^{}]*)\}', text)]
+    """(name, surface file) of each skeletonDict entry with a surface, in
+    order, read by OpenFOAM's parser (foamDictionary)."""
+    path = os.path.join(case, 'system', 'skeletonDict')
+    out = []
+    for name in foam_keywords(path):
+        try:
+            sub = foam_keywords(path, name)
+        except subprocess.CalledProcessError:
+            continue                    # not a sub-dictionary
+        if 'surface' in sub:
+            out.append((name, foam_value(path, f'{name}/surface')[0].strip('"')))
+    return out
 
 
 def panel(ax, case, name, tris):

@@ -17,20 +17,26 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
-from foamio import read_positions, read_cloud_field, write_csv  # noqa: E402
+from foamio import read_positions, read_cloud_field, write_csv, foam_value, foam_keywords  # noqa: E402
 
 runs = sys.argv[1]
 
 
 def blobs(case):
-    text = open(os.path.join(case, 'system', 'sphInitDict')).read()
-    # As written by hand or re-formatted by foamDictionary
-    pat = (r'type\s+gaussian;\s*centre\s*\(\s*([-\d.e]+)\s+([-\d.e]+)\s+[-\d.e]+\s*\);'
-           r'\s*sigma\s+([\d.e]+);\s*n\s+(\d+);\s*mass\s+([\d.e]+);')
-    found = [tuple(map(float, m)) for m in re.findall(pat, text)]
-    # Every region must be understood, or the 'true' density is wrong
-    if len(found) != len(re.findall(r'type\s+gaussian', text)) or not found:
-        sys.exit(f'{case}: cannot read every gaussian region of sphInitDict')
+    """(cx, cy, sigma, n, mass) of every gaussian region of sphInitDict, read
+    by OpenFOAM's parser (foamDictionary); any other region is an error, or
+    the 'true' density would be wrong."""
+    path = os.path.join(case, 'system', 'sphInitDict')
+    found = []
+    for name in foam_keywords(path, 'regions'):
+        entry = f'regions/{name}'
+        if foam_value(path, entry + '/type') != ['gaussian']:
+            sys.exit(f'{case}: region {name} of sphInitDict is not gaussian')
+        centre = [float(v) for v in ' '.join(foam_value(path, entry + '/centre')).strip('()').split()]
+        found.append((centre[0], centre[1],
+                      *(float(foam_value(path, f'{entry}/{k}')[0]) for k in ('sigma', 'n', 'mass'))))
+    if not found:
+        sys.exit(f'{case}: no gaussian region in sphInitDict')
     return found
 
 

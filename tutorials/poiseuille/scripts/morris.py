@@ -15,20 +15,17 @@ speed F L^2/(8 nu). L, nu and F are read from the case (foamDictionary).
 """
 import argparse
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
-from foamio import time_dirs, read_positions, read_cloud_field  # noqa: E402
+from foamio import time_dirs, read_positions, read_cloud_field, foam_value  # noqa: E402
 
 
 def value(case, path, entry):
-    """A dictionary entry through foamDictionary -value (a word or number)."""
-    out = subprocess.run(['foamDictionary', os.path.join(case, path), '-entry', entry, '-value'],
-                         capture_output=True, text=True, check=True).stdout.split()
-    return out
+    """A dictionary entry of the case, through foamDictionary -value."""
+    return foam_value(os.path.join(case, path), entry)
 
 
 def exact(y, t, L, nu, F, terms=200):

@@ -12,13 +12,12 @@ decay rate fitted to ln max |u| against the exact 8 pi^2 nu/L^2.
 import argparse
 import os
 import re
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
-from foamio import time_dirs, read_positions, read_cloud_field  # noqa: E402
+from foamio import time_dirs, read_positions, read_cloud_field, foam_value  # noqa: E402
 from initTaylorGreen import velocity  # noqa: E402
 
 
@@ -27,8 +26,8 @@ NONE = dict(t=0, umax=float('nan'), exact=float('nan'), l1=float('nan'))
 
 
 def value(case, path, entry):
-    return subprocess.run(['foamDictionary', os.path.join(case, path), '-entry', entry, '-value'],
-                          capture_output=True, text=True, check=True).stdout.split()
+    """A dictionary entry of the case, through foamDictionary -value."""
+    return foam_value(os.path.join(case, path), entry)
 
 
 def analyse(case):

@@ -8,13 +8,12 @@ After sphInit: writes CASE/0/lagrangian/sph/U as
 at the particles' positions (L from system/caseParameters; U default 1).
 """
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
-from foamio import read_positions  # noqa: E402
+from foamio import read_positions, foam_value  # noqa: E402
 
 
 def velocity(x, L, U):
@@ -30,9 +29,7 @@ def main():
         sys.exit(__doc__)
     case = sys.argv[1]
     U = float(sys.argv[2]) if len(sys.argv) == 3 else 1.0
-    L = float(subprocess.run(['foamDictionary', os.path.join(case, 'system', 'caseParameters'),
-                              '-entry', 'L', '-value'], capture_output=True, text=True,
-                             check=True).stdout)
+    L = float(foam_value(os.path.join(case, 'system', 'caseParameters'), 'L')[0])
     d = os.path.join(case, '0', 'lagrangian', 'sph')
     u = velocity(read_positions(os.path.join(d, 'positions')), L, U)
     with open(os.path.join(d, 'U'), 'w') as f:
