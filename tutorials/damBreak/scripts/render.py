@@ -1,7 +1,8 @@
 # pvbatch script: ParaView opens what foamToVTK wrote for the SPH cloud and
 # the interFoam twin, checks the cloud's arrays, and renders both at the
-# same time (t = 0.15 s) into one PNG: SPH particles (red) over the
-# interFoam water fraction (blue).
+# same time (t = 0.15 s) into one PNG: SPH particles (red) and the
+# boundary particles behind the walls (grey) over the interFoam water
+# fraction (blue).
 # Usage: pvbatch render.py SPH_CASE INTERFOAM_CASE PNG
 import glob
 import os
@@ -46,6 +47,21 @@ if meshFiles:
     # The preset runs dark to light: water (alpha 1) dark blue, air light
     d.LookupTable.InvertTransferFunction()
     d.LookupTable.RescaleTransferFunction(0, 1)
+# The boundary particles the SPH fluid feels (sphFoam's
+# postProcessing/sphWalls), grey, where the run wrote them
+wallFiles = glob.glob(os.path.join(sphCase, 'postProcessing', 'sphWalls', 'sphWalls_*.vtk'))
+if wallFiles:
+    walls = LegacyVTKReader(FileNames=[max(wallFiles, key=os.path.getmtime)])
+    walls.UpdatePipeline()
+    print(f'ParaView read {len(wallFiles)} wall files: '
+          f'{walls.GetDataInformation().GetNumberOfPoints()} boundary particles')
+    liftedWalls = Transform(Input=walls)
+    liftedWalls.Transform.Translate = [0, 0, 0.01]
+    w = Show(liftedWalls, view)
+    w.SetRepresentationType('Point Gaussian')
+    w.GaussianRadius = 0.002
+    w.ColorArrayName = ['POINTS', '']
+    w.AmbientColor = w.DiffuseColor = [0.45, 0.45, 0.45]
 # Lift the mid-plane particles in front of the slab's front face
 lifted = Transform(Input=cloud)
 lifted.Transform.Translate = [0, 0, 0.01]

@@ -161,6 +161,9 @@ private:
     //- Particles found outside the mesh at write times (must stay 0)
     label nLost_;
 
+    //- The boundary particles have been written (writeWalls)
+    mutable bool wallsWritten_;
+
     //- Times the neighbour lists were built
     label nListBuilds_;
 
@@ -421,6 +424,15 @@ public:
         //  (positions, U, h) and their starting points as
         //  uniform/<name>ControlOrigins, if there is control
         void writeControl() const;
+
+        //- Write the boundary particles the fluid feels (positions, the
+        //  mass each stands for, and the wall model's pressure, density
+        //  and wall velocity where it has them) as a VTK point cloud,
+        //  postProcessing/<name>Walls/<name>Walls_<time index>.vtk, at a
+        //  run's first write (they do not move; a large 3D tank has
+        //  hundreds of thousands): behind the walls, outside every cell,
+        //  they cannot be a cloud of the mesh
+        void writeWalls() const;
 };
 
 } // End namespace Foam
