@@ -47,6 +47,21 @@ if meshFiles:
     # The preset runs dark to light: water (alpha 1) dark blue, air light
     d.LookupTable.InvertTransferFunction()
     d.LookupTable.RescaleTransferFunction(0, 1)
+
+
+def show_points(source, radius, colour):
+    """Particles in one colour, lifted in front of the slab's front face
+    (they lie on its mid-plane); foamToVTK's clouds have points but no
+    vertex cells: Point Gaussian draws them."""
+    lifted = Transform(Input=source)
+    lifted.Transform.Translate = [0, 0, 0.01]
+    d = Show(lifted, view)
+    d.SetRepresentationType('Point Gaussian')
+    d.GaussianRadius = radius
+    d.ColorArrayName = ['POINTS', '']
+    d.AmbientColor = d.DiffuseColor = colour
+
+
 # The boundary particles the SPH fluid feels (sphFoam's
 # postProcessing/sphWalls), grey, where the run wrote them
 wallFiles = glob.glob(os.path.join(sphCase, 'postProcessing', 'sphWalls', 'sphWalls_*.vtk'))
@@ -55,23 +70,8 @@ if wallFiles:
     walls.UpdatePipeline()
     print(f'ParaView read {len(wallFiles)} wall files: '
           f'{walls.GetDataInformation().GetNumberOfPoints()} boundary particles')
-    liftedWalls = Transform(Input=walls)
-    liftedWalls.Transform.Translate = [0, 0, 0.01]
-    w = Show(liftedWalls, view)
-    w.SetRepresentationType('Point Gaussian')
-    w.GaussianRadius = 0.002
-    w.ColorArrayName = ['POINTS', '']
-    w.AmbientColor = w.DiffuseColor = [0.45, 0.45, 0.45]
-# Lift the mid-plane particles in front of the slab's front face
-lifted = Transform(Input=cloud)
-lifted.Transform.Translate = [0, 0, 0.01]
-d = Show(lifted, view)
-# foamToVTK's clouds have points but no vertex cells: Point Gaussian draws them
-d.SetRepresentationType('Point Gaussian')
-d.GaussianRadius = 0.0025
-
-d.ColorArrayName = ['POINTS', '']
-d.AmbientColor = d.DiffuseColor = [0.9, 0.2, 0.1]
+    show_points(walls, 0.002, [0.45, 0.45, 0.45])
+show_points(cloud, 0.0025, [0.9, 0.2, 0.1])
 view.CameraPosition = [0.29, 0.22, 2]
 view.CameraFocalPoint = [0.29, 0.22, 0]
 view.CameraViewUp = [0, 1, 0]
