@@ -92,10 +92,14 @@ Foam::scalar Foam::sphKernel::latticeSpacing
 {
     // m = rho0 dx^d/S(dx) with S = latticeSum dx^d close to 1 and slowly
     // varying: a fixed-point iteration converges in a few steps
-    scalar dx = pow(m/rho0, 1.0/nDim_);
+    const scalar dx0 = pow(m/rho0, 1.0/nDim_);
+    scalar dx = dx0;
     for (label iter = 0; iter < 20; ++iter)
     {
         dx = pow(m*latticeSum(dx, h)*powInt(dx, nDim_)/rho0, 1.0/nDim_);
     }
-    return dx;
+    // A kernel shorter than the spacing (h < dx: a lattice sum far from 1)
+    // sends the iteration away (to 79 dx0 at h 0.6 dx0): the plain m/rho0
+    // spacing is the better estimate there
+    return dx > 0.5*dx0 && dx < 2*dx0 ? dx : dx0;
 }
