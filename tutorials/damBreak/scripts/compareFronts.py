@@ -249,12 +249,13 @@ def plot_tank(rows, exp, tank, out_dir):
 
 
 def write_readme(path, run_dir, tables):
-    """The tutorial's README: what ran, then per tank the table and charts."""
+    """The tutorial's README: what ran, then per tank the table and charts,
+    between '<!-- results -->' and '<!-- end results -->'; the rest of the
+    file (the hand-written notes) is kept."""
     import shutil
     images = os.path.join(os.path.dirname(os.path.abspath(path)), 'images')
     os.makedirs(images, exist_ok=True)
-    lines = ['# Dam break: SPH (WCSPH, DFSPH, IISPH) and interFoam against Martin & Moyce',
-             '',
+    lines = ['<!-- results -->', '',
              'Written by `./Allrun` (scripts/compareFronts.py) from the cases it ran;',
              'rerun it to regenerate. Dimensionless front Z = x/a against',
              'T = t sqrt(2g/a); RMS errors in Z at the experiment\'s times (raw time',
@@ -286,8 +287,18 @@ def write_readme(path, run_dir, tables):
                         os.path.join(images, f'{tank}-{name}.png'))
             lines.append(f'![{title}](images/{tank}-{name}.png)')
         lines.append('')
+    lines.append('<!-- end results -->')
+    title = '# Dam break: SPH (WCSPH, DFSPH, IISPH) and interFoam against Martin & Moyce\n\n'
+    head, tail = title, ''
+    if os.path.exists(path):
+        text = open(path).read()
+        if '<!-- results -->' in text and '<!-- end results -->' in text:
+            head = text.split('<!-- results -->')[0]
+            tail = text.split('<!-- end results -->', 1)[1]
+        else:
+            tail = '\n' + text
     with open(path, 'w') as f:
-        f.write('\n'.join(lines))
+        f.write(head + '\n'.join(lines) + tail)
 
 
 def main():
