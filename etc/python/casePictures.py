@@ -175,6 +175,7 @@ if args.under:
     lut.ApplyPreset('Blues', True)
     lut.InvertTransferFunction()   # the preset runs dark to light: water dark
     lut.RescaleTransferFunction(0, 1)
+    d.Ambient, d.Diffuse = 1.0, 0.0   # the map's own colours, unshaded
     under.UpdatePipeline(drawn[-1])
     ub = under.GetDataInformation().GetBounds()
     # Particles lie on the slab's mid-plane: lift them in front of its face
@@ -193,6 +194,8 @@ def show_points(source, radius, colour=None):
     shown_sources.append(source)
     d.SetRepresentationType('Point Gaussian')
     d.GaussianRadius = radius
+    if planar:
+        d.ShaderPreset = 'Plain circle'   # flat discs: a 2D picture needs no shading
     if colour:
         d.ColorArrayName = ['POINTS', '']
         d.AmbientColor = d.DiffuseColor = colour
@@ -208,7 +211,7 @@ if fluid is not None and (args.walls == 'yes' or (args.walls == 'auto' and plana
         walls.UpdatePipeline()
         print(f'ParaView read {len(wallFiles)} wall files: '
               f'{walls.GetDataInformation().GetNumberOfPoints()} boundary particles')
-        show_points(walls, 0.4*spacing, [0.55, 0.55, 0.55])
+        show_points(walls, 0.45*spacing, [0.55, 0.55, 0.55])
 
 # Targets: a translucent surface in 3D, its outline in the plane in 2D
 targets = []
@@ -251,7 +254,7 @@ def colour_by_field(fluid):
     """The particles coloured by the field, over the drawn times' range."""
     source = Calculator(Input=fluid, ResultArrayName='speed', Function='mag(U)') \
         if field == 'speed' else fluid
-    fsrc, fd = show_points(source, 0.4*spacing)
+    fsrc, fd = show_points(source, (0.5 if planar else 0.4)*spacing)
     ColorBy(fd, ('POINTS', field, comp) if comp else ('POINTS', field))
     lut = GetColorTransferFunction(field)
     lut.ApplyPreset('Cool to Warm', True)
@@ -280,7 +283,7 @@ def colour_by_field(fluid):
 
 if fluid is not None:
     if field == 'solid':
-        show_points(fluid, 0.4*spacing, [0.9, 0.2, 0.1])
+        show_points(fluid, 0.5*spacing, [0.9, 0.2, 0.1])
     else:
         colour_by_field(fluid)
     controls = glob.glob(os.path.join(case, 'VTK', 'lagrangian', cloudName + 'Control', '*.vtp.series'))
