@@ -9,6 +9,11 @@ run_name(name)               ('force', 1.0, 'coarse') from 'force-s1-coarse'
 family_colour(name, names)   a run's colour: Blues for force-*, Reds for
                              velocity-* (darker: stronger s), black for none
 print_table(rows, cols)      rows as a text table, cols (key, header, format)
+markdown_table(rows, cols)   the same as Markdown
+replace_section(path, name, text)  a script's part of a README
+pop_readme(argv)             '--readme FILE' out of the arguments
+report(rows, cols, readme, by, intro)  print the table and, with a README,
+                             write it (and intro) into its results section
 COST_COLUMNS                 the cost columns of with_cost/solver_timing
 tradeoff(ax, rows, x, y, ylabel)  control against realism: each family's
                              sweep as a line, its variants as open markers
@@ -65,16 +70,39 @@ def markdown_table(rows, cols):
     return '\n'.join(lines) + '\n'
 
 
-def replace_section(path, name, text):
+def replace_section(path, name, text, by=None):
     """Put text between the lines '<!-- NAME: ... -->' and '<!-- end NAME -->'
-    of the file at path (the part of a README a script writes)."""
+    of the file at path (the part of a README a script writes); a file
+    without them gets the section at its end, headed '<!-- NAME: written
+    by BY -->'."""
     with open(path) as f:
-        lines = f.read().split('\n')
-    begin = next(i for i, l in enumerate(lines) if l.startswith(f'<!-- {name}:'))
-    end = next(i for i, l in enumerate(lines) if l.startswith(f'<!-- end {name}'))
+        lines = f.read().rstrip('\n').split('\n')
+    begin = next((i for i, l in enumerate(lines) if l.startswith(f'<!-- {name}:')), None)
+    end = next((i for i, l in enumerate(lines) if l.startswith(f'<!-- end {name}')), None)
+    if begin is None or end is None:
+        lines += ['', f'<!-- {name}: written by {by or "a script"} -->', f'<!-- end {name} -->']
+        begin, end = len(lines) - 2, len(lines) - 1
     lines[begin + 1:end] = text.rstrip('\n').split('\n')
     with open(path, 'w') as f:
-        f.write('\n'.join(lines))
+        f.write('\n'.join(lines) + '\n')
+
+
+def pop_readme(argv):
+    """(argv without '--readme FILE', FILE or None)."""
+    if '--readme' not in argv:
+        return argv, None
+    k = argv.index('--readme')
+    return argv[:k] + argv[k + 2:], argv[k + 1]
+
+
+def report(rows, cols, readme=None, by=None, intro=''):
+    """Print the table; with a README, write intro and the table into its
+    results section: the tutorial's numbers come from its own runs."""
+    print_table(rows, cols)
+    if readme:
+        replace_section(readme, 'results', (intro.rstrip() + '\n\n' if intro else '')
+                        + markdown_table(rows, cols), by)
+        print(f'  -> {readme}')
 
 
 def components(n, edges):

@@ -91,7 +91,7 @@ if args.gui:
     except NameError:
         pass
 else:
-    view.ViewSize = [1200, 900]
+    view.ViewSize = [1000, 750]
 view.OrientationAxesVisibility = 0
 view.Background = [1, 1, 1]
 try:

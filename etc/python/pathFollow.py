@@ -1,6 +1,6 @@
 """Control metrics and the control-against-realism chart of the path
 tutorials (tutorials/control/pathFollow, helixFollow), in 2D or 3D.
-Usage: pathFollow.py RUNS PATH_VTK [START]
+Usage: pathFollow.py RUNS PATH_VTK [START] [--readme FILE]
 
 At every write time of every run (RUNS/<name>):
   pathDistance  mean distance of the fluid particles to the path (the
@@ -27,10 +27,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import cloud_times, read_positions, read_cloud_field, write_csv  # noqa: E402
-from analysis import COST_COLUMNS, family_colour, print_table, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
+from analysis import COST_COLUMNS, family_colour, pop_readme, report, run_name, solver_timing, tradeoff, with_cost  # noqa: E402
 
-runs, pathVtk = sys.argv[1], sys.argv[2]
-START = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+argv, readme = pop_readme(sys.argv[1:])
+runs, pathVtk = argv[0], argv[1]
+START = float(argv[2]) if len(argv) > 2 else 0.1
 RHO0, TUBE = 1000.0, 0.05
 
 
@@ -84,9 +85,13 @@ write_csv('control.csv', rows, ['run', 'time', 'pathDistance', 'inTube', 'lag', 
 cols = ['run', 'meanLag', 'meanPathDistance', 'endInTube', 'endPathDistance', 'peakDensityError']
 cols += [k for k, _, _ in COST_COLUMNS]
 write_csv('summary.csv', summary, cols, 4)
-print_table(summary, [('run', 'run', ''), ('meanLag', 'mean lag', '.3f'),
-                      ('meanPathDistance', 'path dist', '.3f'), ('endInTube', 'end in tube', '.2f'),
-                      ('peakDensityError', 'peak rho err', '.3f')] + COST_COLUMNS)
+report(summary, [('run', 'run', ''), ('meanLag', 'mean lag', '.3f'),
+                 ('meanPathDistance', 'path dist', '.3f'), ('endInTube', 'end in tube', '.2f'),
+                 ('peakDensityError', 'peak rho err', '.3f')] + COST_COLUMNS, readme, 'pathFollow.py',
+       f"Written by `./Allrun` (etc/python/pathFollow.py) from its runs: the time means from "
+       f"t = {START:g} s of the lag of the fluid's centroid behind the control particles' [m] and of "
+       f"the fluid's distance to the path [m], the fraction within {TUBE*100:.0f} cm of the path at "
+       "the end, the peak density error max(rho/rho0 - 1), and the cost against the run without control:")
 
 fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
 for name, s in series.items():

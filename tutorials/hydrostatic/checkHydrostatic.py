@@ -39,6 +39,7 @@ ap.add_argument('--min-noise', type=float)
 ap.add_argument('--max-probe-error', type=float)
 ap.add_argument('--rho0', type=float, default=1000)
 ap.add_argument('--g', type=float, default=9.81)
+ap.add_argument('--readme', help='write the measures into this README\'s results section')
 args = ap.parse_args()
 
 times = time_dirs(args.case)
@@ -98,6 +99,22 @@ try:
     fig.tight_layout(); fig.savefig(os.path.join(args.case, 'hydrostatic.png'), dpi=120)
 except ImportError:
     print('  (matplotlib missing: no chart)')
+
+if args.readme:
+    sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
+    from analysis import markdown_table, replace_section
+    measures = [('p(y) profile error (bins of 2 dx) / rho0 g H', f'{profile.max():.4f}'),
+                ('particle pressure error / rho0 g H: RMS, max', f'{rmsErr:.4f}, {pErr.max():.4f}'),
+                ("pressure noise about p(y)'s own line / rho0 g H", f'{noise:.4f}'),
+                ("slope of p(y)'s line / rho0 g", f'{-fit[0] / (args.rho0 * args.g):.3f}'),
+                ('max, mean abs(rho/rho0 - 1) below the top two layers', f'{rhoErr:.5f}, {rhoMean:.5f}'),
+                ('particles at the end (seeded)', f'{len(x)} ({len(x0)})'),
+                ('mass at the end equal to the seeded mass', f'{m0.sum() == m.sum()}')]
+    replace_section(args.readme, 'results',
+                    f'Written by `./Allrun` (checkHydrostatic.py) from its run, at t = {t:g} s '
+                    f'(H = {H:.4f} m, {len(x0)} particles):\n\n'
+                    + markdown_table([dict(k=k, v=v) for k, v in measures],
+                                     [('k', 'measure', ''), ('v', 'value', '')]), 'checkHydrostatic.py')
 
 fail = []
 if len(x) != len(x0): fail.append('particles lost')

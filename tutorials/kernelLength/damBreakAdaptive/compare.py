@@ -13,9 +13,11 @@ root = os.environ['SPH_PROJECT_DIR']
 sys.path.insert(0, os.path.join(root, 'tutorials', 'damBreak', 'scripts'))
 sys.path.insert(0, os.path.join(root, 'etc', 'python'))
 import compareFronts as cf  # noqa: E402
-from foamio import cloud_times, read_positions, read_cloud_field, write_csv  # noqa: E402
+from foamio import cloud_times, foam_value, read_positions, read_cloud_field, write_csv  # noqa: E402
+from analysis import pop_readme, report  # noqa: E402
 
-cases = sys.argv[1]
+argv, readme = pop_readme(sys.argv[1:])
+cases = argv[0]
 eT, eZ = cf.read_experiment()[cf.PRIMARY]
 L, tmax = cf.TANKS['tank4a']
 rows = []
@@ -40,10 +42,16 @@ for model in ('fixed', 'adaptive', 'gated', 'gradH', 'contourDensityH0'):
 
 cols = ['model', 'wall_s', 'raw_rms', 'aligned_rms', 'tip_particles', 'tip_h']
 write_csv('results.csv', rows, cols, 5)
-print(f"{'model':>16} {'wall s':>8} {'raw RMS':>8} {'aligned':>8} {'tip particles':>14} {'tip mean h':>11}")
 for r in rows:
-    print(f"{r['model']:>16} {r['wall_s']:8.1f} {r['raw_rms']:8.3f} {r['aligned_rms']:8.3f} "
-          f"{r['tip_particles']:14d} {r['tip_h']:11.5f}")
+    r['tip_h_mm'] = 1000*r['tip_h']
+N = round(cf.A/float(foam_value(os.path.join(cases, rows[0]['model'], 'system', 'caseParameters'), 'dx')[0])) \
+    if rows else 0
+report(rows, [('model', 'model', ''), ('wall_s', 'wall s', '.1f'), ('raw_rms', 'raw RMS', '.3f'),
+              ('aligned_rms', 'aligned RMS', '.3f'), ('tip_particles', 'tip particles', 'd'),
+              ('tip_h_mm', 'tip mean h [mm]', '.3f')], readme, 'compare.py',
+       f"Written by `./Allrun` (compare.py) from its runs at a/{N}: the front's RMS error in Z against "
+       "Martin & Moyce (raw time origin and aligned), the solver's wall seconds, and the median over "
+       "the writes after 0.05 s of the particles within a/4 of the front and their mean h:")
 
 fig, axes = plt.subplots(1, 2, figsize=(10, 4))
 for r in rows:

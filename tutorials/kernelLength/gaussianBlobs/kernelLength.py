@@ -18,8 +18,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import read_positions, read_cloud_field, write_csv, foam_value, foam_keywords  # noqa: E402
+from analysis import pop_readme, report  # noqa: E402
 
-runs = sys.argv[1]
+argv, readme = pop_readme(sys.argv[1:])
+runs = argv[0]
 
 
 def blobs(case):
@@ -88,13 +90,23 @@ write_csv('errors.csv', rows, cols)
 
 # Best of each family per set, by tail L1
 print()
+best = set()
 for tset in sorted({r['set'] for r in rows}):
     for model in MODELS:
         fam = [r for r in rows if r['set'] == tset and r['model'] == model]
         if fam:
-            b = min(fam, key=lambda r: r['tailL1'])
-            print(f"best {model:8} on {tset:10}: {b['name']:16} tail L1 {b['tailL1']:.3f}, "
-                  f"L1 {b['L1']:.3f}, {b['seconds']:.4f} s")
+            best.add(id(min(fam, key=lambda r: r['tailL1'])))
+for r in rows:
+    r['hRange'] = (f"{r['hMin']:.0f}" if round(r['hMin']) == round(r['hMax'])
+                   else f"{r['hMin']:.0f}-{r['hMax']:.0f}")
+    r['best'] = 'best tail' if id(r) in best else ''
+report(rows, [('set', 'set', ''), ('model', 'model', ''), ('param', 'h, epsilon or eta', ''),
+              ('seconds', 'seconds', '.4f'), ('L1', 'L1', '.3f'), ('tailL1', 'tail L1', '.3f'),
+              ('hRange', 'h range', ''), ('best', 'of its family', '')], readme, 'kernelLength.py',
+       f"Written by `./Allrun` (kernelLength.py) from its {len(rows)} runs (errors.csv): the relative "
+       "L1 error of the SPH density against the true sampling density over all particles and over "
+       "the sparse tail (true density below 10 % of the peak), one full evaluation's seconds (the "
+       "fastest of 5), the kernel lengths' range, and the best of each family in the tail:")
 
 fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
 for ax, key, title in zip(axes, ('L1', 'tailL1'), ('all particles', 'sparse tail (rho < 10 % of peak)')):

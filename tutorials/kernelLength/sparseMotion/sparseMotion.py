@@ -22,9 +22,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, write_csv  # noqa: E402
-from analysis import clusters  # noqa: E402
+from analysis import clusters, pop_readme, report  # noqa: E402
 
-runs, dx = sys.argv[1], float(sys.argv[2])
+argv, readme = pop_readme(sys.argv[1:])
+runs, dx = argv[0], float(argv[1])
 NDENSE, U0, LINK = 40, 1.0, 3.5*dx
 
 
@@ -57,13 +58,21 @@ for model in models:
 cols = ['model', 'time', 'clusters', 'drag', 'gap', 'nbrSparse', 'hSparse', 'hDense']
 write_csv('motion.csv', rows, cols, 5)
 
-print(f"{'model':>16} {'clusters':>8} {'drag':>7} {'max drag':>8} {'gap/dx':>7} "
-      f"{'sparse nbrs':>11} {'h sparse/dx':>11} {'h dense/dx':>10}")
+summary = []
 for model in models:
     s = final[model][0]
     e = s[-1]
-    print(f"{model:>16} {e['clusters']:8d} {e['drag']:7.3f} {max(r['drag'] for r in s):8.3f} "
-          f"{e['gap']/dx:7.2f} {e['nbrSparse']:11.2f} {e['hSparse']:11.2f} {e['hDense']:10.2f}")
+    summary.append(dict(model=model, clusters=e['clusters'], drag=e['drag'],
+                        maxDrag=max(r['drag'] for r in s), gap=e['gap']/dx, nbrSparse=e['nbrSparse'],
+                        hSparse=e['hSparse'], hDense=e['hDense']))
+report(summary, [('model', 'model', ''), ('clusters', 'clusters', 'd'), ('drag', 'drag', '.3f'),
+                 ('maxDrag', 'max drag', '.3f'), ('gap', 'gap/dx', '.2f'),
+                 ('nbrSparse', 'sparse nbrs', '.2f'), ('hSparse', 'h sparse/dx', '.2f'),
+                 ('hDense', 'h dense/dx', '.2f')], readme, 'sparseMotion.py',
+       f"Written by `./Allrun` (sparseMotion.py) from its runs, at the last write time "
+       f"(t = {final[models[0]][0][-1]['time']:g} s): clusters (links < 3.5 dx), the sparse group's "
+       "x-velocity over the dense group's 1 m/s (drag; its largest over the run), the gap between "
+       "the groups, a sparse particle's neighbours within 2h, and the mean h of each group:")
 
 colours = dict(fixedSmall='tab:cyan', fixedLarge='tab:blue', adaptiveDensity='tab:red',
                adaptiveGated='tab:orange',

@@ -23,9 +23,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, write_csv  # noqa: E402
+from analysis import pop_readme, report  # noqa: E402
 from analysis import clusters  # noqa: E402
 
-runs = sys.argv[1]
+argv, readme = pop_readme(sys.argv[1:])
+runs = argv[0]
 G, A, DX_SPARSE = 9.81, 0.146, 0.01
 MODELS = ['fixed', 'adaptiveDensity', 'adaptiveGated', 'gradH', 'contourDensity', 'contourDensityH0']
 # The implicit solvers' runs: <solver>_<model>
@@ -82,7 +84,7 @@ for scene in sorted(os.listdir(runs)):
 cols = ['scene', 'model', 'CFL', 'hByDx', 'epsilon', 'status', 'reason', 'maxErr', 'seconds']
 write_csv('stability.csv', rows, cols, 4)
 
-print(f"{'scene':>9} {'model':>23} {'stable':>6} {'degr.':>5} {'failed':>6}  where it fails")
+summary = []
 for scene in sorted({r['scene'] for r in rows}):
     for model in MODELS:
         fam = [r for r in rows if r['scene'] == scene and r['model'] == model]
@@ -92,9 +94,13 @@ for scene in sorted({r['scene'] for r in rows}):
         where = ', '.join(f"CFL {r['CFL']:g} h/dx {r['hByDx']:g}"
                           + (f" eps {r['epsilon']}" if r['epsilon'] != '-' else '')
                           + f" ({r['reason']})" for r in bad)
-        print(f"{scene:>9} {model:>23} {sum(r['status'] == 'stable' for r in fam):6d} "
-              f"{sum(r['status'] == 'degraded' for r in fam):5d} "
-              f"{sum(r['status'] == 'failed' for r in fam):6d}  {where or '-'}")
+        summary.append(dict(scene=scene, model=model, where=where or '-',
+                            **{s: sum(r['status'] == s for r in fam) for s in ('stable', 'degraded', 'failed')}))
+report(summary, [('scene', 'scene', ''), ('model', 'model', ''), ('stable', 'stable', 'd'),
+                 ('degraded', 'degraded', 'd'), ('failed', 'failed', 'd'), ('where', 'where it fails', '')],
+       readme, 'stability.py',
+       f"Written by `./Allrun` (stability.py) from its {len(rows)} runs: per scene and model, the runs "
+       "stable, degraded and failed over the sweep, and where and why each of the others fails:")
 
 # The map: one panel per scene; rows models, columns (CFL, h/dx) then epsilon
 colour = {'stable': '#4caf50', 'degraded': '#ff9800', 'failed': '#e53935'}

@@ -90,7 +90,7 @@ def main():
         lines = ['<!-- results -->', '',
                  f'Written by `./Allrun` (scripts/compareDecay.py); wall s is sphFoam\'s WallTime on {threads}:', '',
                  '| code | N x N | wall s | decay rate (exact ' + f"{res[0]['rate']:.4f}" + ') | error | '
-                 'max|u|/U at the end (exact) | L1 error at the end |',
+                 'max abs(u)/U at the end (exact) | L1 error at the end |',
                  '|---|---|---|---|---|---|---|']
         for r in res:
             last = r['rows'][-1] if r['rows'] else NONE if r['rows'] else NONE
