@@ -289,7 +289,7 @@ if fluid is not None:
     controls = glob.glob(os.path.join(case, 'VTK', 'lagrangian', cloudName + 'Control', '*.vtp.series'))
     if controls:
         control = OpenDataFile(controls[0])
-        show_points(control, 0.15*spacing, [0, 0, 0])
+        show_points(control, 0.25*spacing, [0, 0, 0])
 
 label = Text(Text='')
 ld = Show(label, view)
