@@ -11,6 +11,7 @@ family_colour(name, names)   a run's colour: Blues for force-*, Reds for
 print_table(rows, cols)      rows as a text table, cols (key, header, format)
 markdown_table(rows, cols)   the same as Markdown
 replace_section(path, name, text)  a script's part of a README
+threads()                    the OpenMP threads of the runs, in words
 pop_readme(argv)             '--readme FILE' out of the arguments
 report(rows, cols, readme, by, intro)  print the table and, with a README,
                              write it (and intro) into its results section
@@ -70,21 +71,29 @@ def markdown_table(rows, cols):
     return '\n'.join(lines) + '\n'
 
 
-def replace_section(path, name, text, by=None):
-    """Put text between the lines '<!-- NAME: ... -->' and '<!-- end NAME -->'
-    of the file at path (the part of a README a script writes); a file
-    without them gets the section at its end, headed '<!-- NAME: written
-    by BY -->'."""
-    with open(path) as f:
-        lines = f.read().rstrip('\n').split('\n')
-    begin = next((i for i, l in enumerate(lines) if l.startswith(f'<!-- {name}:')), None)
-    end = next((i for i, l in enumerate(lines) if l.startswith(f'<!-- end {name}')), None)
-    if begin is None or end is None:
+def replace_section(path, name, text, by=None, title=None):
+    """Put text between the lines '<!-- NAME -->' (or '<!-- NAME: ... -->')
+    and '<!-- end NAME -->' of the file at path, the part of a README a
+    script writes; without the end line, the section runs to the end of the
+    file. A file without the section gets it at its end, headed '<!-- NAME:
+    written by BY -->'; a missing file is made, with TITLE as its heading."""
+    text_of = open(path).read() if os.path.exists(path) else (f'# {title}\n' if title else '')
+    lines = text_of.rstrip('\n').split('\n')
+    begin = next((i for i, l in enumerate(lines)
+                  if l == f'<!-- {name} -->' or l.startswith(f'<!-- {name}:')), None)
+    end = next((i for i, l in enumerate(lines) if l.startswith(f'<!-- end {name}')), len(lines))
+    if begin is None:
         lines += ['', f'<!-- {name}: written by {by or "a script"} -->', f'<!-- end {name} -->']
         begin, end = len(lines) - 2, len(lines) - 1
-    lines[begin + 1:end] = text.rstrip('\n').split('\n')
+    lines[begin + 1:end] = [''] + text.rstrip('\n').split('\n') + ([''] if end < len(lines) else [])
     with open(path, 'w') as f:
         f.write('\n'.join(lines) + '\n')
+
+
+def threads():
+    """The OpenMP threads the runs had, for a table's wall seconds."""
+    n = os.environ.get('OMP_NUM_THREADS')
+    return f'OMP_NUM_THREADS={n}' if n else f'the default OpenMP threads ({os.cpu_count()} cores)'
 
 
 def pop_readme(argv):

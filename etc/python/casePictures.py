@@ -254,7 +254,7 @@ def colour_by_field(fluid):
     """The particles coloured by the field, over the drawn times' range."""
     source = Calculator(Input=fluid, ResultArrayName='speed', Function='mag(U)') \
         if field == 'speed' else fluid
-    fsrc, fd = show_points(source, (0.5 if planar else 0.4)*spacing)
+    _, fd = show_points(source, (0.5 if planar else 0.4)*spacing)
     ColorBy(fd, ('POINTS', field, comp) if comp else ('POINTS', field))
     lut = GetColorTransferFunction(field)
     lut.ApplyPreset('Cool to Warm', True)
@@ -296,24 +296,10 @@ ld = Show(label, view)
 ld.FontSize = 14
 ld.Color = [0, 0, 0]
 
-# Camera: 2D straight down the empty direction; 3D from --look
-focus = fluid if fluid is not None else (targets[0][1] if targets else None)
-if targets and not args.no_fluid:
-    focus = targets[0][1]
-if focus is not None:
-    focus.UpdatePipeline(drawn[-1])
-    b = focus.GetDataInformation().GetBounds()
-    centre = [0.5*(b[0] + b[1]), 0.5*(b[2] + b[3]), 0.5*(b[4] + b[5])]
-    planarView = planar or (args.no_fluid and b[5] - b[4] < 1e-9)
-    look = [0, 0, 1] if planarView else vec(args.look)
-    view.CameraFocalPoint = centre
-    view.CameraPosition = [centre[k] + look[k] for k in range(3)]
-    view.CameraViewUp = [0, 1, 0] if planarView else vec(args.up)
-
-
 def frame(ts):
-    """The camera on everything shown at any of the times ts: pictures of
-    one run at several times (and an animation's frames) share a frame."""
+    """The camera on everything shown at any of the times ts, so that the
+    pictures of one run at several times (and an animation's frames) share
+    a frame: in 2D straight down the empty direction, in 3D from --look."""
     b = [float('inf'), -float('inf')]*3
     for t in ts:
         for src in shown_sources:
@@ -321,8 +307,14 @@ def frame(ts):
             sb = src.GetDataInformation().GetBounds()
             if sb[0] <= sb[1]:
                 b = [min(b[k], sb[k]) if k % 2 == 0 else max(b[k], sb[k]) for k in range(6)]
-    if b[0] <= b[1]:
-        view.ResetCamera(*b)
+    if b[0] > b[1]:
+        return
+    flat = planar or b[5] - b[4] < 1e-9
+    look = [0, 0, 1] if flat else vec(args.look)
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraPosition = look
+    view.CameraViewUp = [0, 1, 0] if flat else vec(args.up)
+    view.ResetCamera(*b)
 
 
 def draw(t, png):
@@ -375,6 +367,9 @@ else:
     argv = [a for a in sys.argv[1:] if a != '--animate']
     argv[0:2] = [case, os.path.abspath(args.outdir)]
     argv = [os.path.abspath(a) if os.path.exists(a) and not os.path.isabs(a) else a for a in argv]
+    if args.under:   # CASE:FIELD, its case from wherever the GUI starts
+        k = argv.index(args.under)
+        argv[k] = f'{os.path.abspath(ucase)}:{ufield}'
     with open(os.path.join(args.outdir, f'{args.name}.py'), 'w') as f:
         f.write(f'''# The view of {args.name}_t*.png in the ParaView GUI, the series animatable:
 #   paraview --script={os.path.abspath(os.path.join(args.outdir, args.name + '.py'))}

@@ -27,6 +27,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
     os.path.dirname(os.path.abspath(__file__)), '..', '..')), 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, read_probes  # noqa: E402
+from analysis import markdown_table, replace_section  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument('case')
@@ -101,8 +102,6 @@ except ImportError:
     print('  (matplotlib missing: no chart)')
 
 if args.readme:
-    sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
-    from analysis import markdown_table, replace_section
     measures = [('p(y) profile error (bins of 2 dx) / rho0 g H', f'{profile.max():.4f}'),
                 ('particle pressure error / rho0 g H: RMS, max', f'{rmsErr:.4f}, {pErr.max():.4f}'),
                 ("pressure noise about p(y)'s own line / rho0 g H", f'{noise:.4f}'),

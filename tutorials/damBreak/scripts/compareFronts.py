@@ -29,6 +29,10 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
+from analysis import replace_section  # noqa: E402
+
 G, A = 9.81, 0.146
 TANKS = {'tank4a': (4.0, 3.0), 'tank16a': (16.0, np.inf)}   # L/a, max T
 PRIMARY = 'martinMoyce_a2.25in'
@@ -255,8 +259,7 @@ def write_readme(path, run_dir, tables):
     import shutil
     images = os.path.join(os.path.dirname(os.path.abspath(path)), 'images')
     os.makedirs(images, exist_ok=True)
-    lines = ['<!-- results -->', '',
-             'Written by `./Allrun` (scripts/compareFronts.py) from the cases it ran;',
+    lines = ['Written by `./Allrun` (scripts/compareFronts.py) from the cases it ran;',
              'rerun it to regenerate. Dimensionless front Z = x/a against',
              'T = t sqrt(2g/a); RMS errors in Z at the experiment\'s times (raw time',
              'origin, aligned so that Z = 1.44 at T = 1.19, and against the finest',
@@ -287,18 +290,8 @@ def write_readme(path, run_dir, tables):
                         os.path.join(images, f'{tank}-{name}.png'))
             lines.append(f'![{title}](images/{tank}-{name}.png)')
         lines.append('')
-    lines.append('<!-- end results -->')
-    title = '# Dam break: SPH (WCSPH, DFSPH, IISPH) and interFoam against Martin & Moyce\n\n'
-    head, tail = title, ''
-    if os.path.exists(path):
-        text = open(path).read()
-        if '<!-- results -->' in text and '<!-- end results -->' in text:
-            head = text.split('<!-- results -->')[0]
-            tail = text.split('<!-- end results -->', 1)[1]
-        else:
-            tail = '\n' + text
-    with open(path, 'w') as f:
-        f.write(head + '\n'.join(lines) + tail)
+    replace_section(path, 'results', '\n'.join(lines), by='compareFronts.py',
+                    title='Dam break: SPH (WCSPH, DFSPH, IISPH) and interFoam against Martin & Moyce')
 
 
 def main():

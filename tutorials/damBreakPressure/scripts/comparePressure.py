@@ -30,6 +30,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
     os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
 from foamio import read_probes, write_csv  # noqa: E402
+from analysis import replace_section  # noqa: E402
 
 H, G, RHO = 0.6, 9.81, 1000.0
 WIDTH = 0.1                     # smoothing box in T
@@ -132,10 +133,7 @@ def main():
         readme = sys.argv[2]
         images = os.path.join(os.path.dirname(os.path.abspath(readme)), 'images')
         os.makedirs(images, exist_ok=True)
-        text = open(readme).read() if os.path.isfile(readme) else ''
-        head = text.split('<!-- results -->')[0].rstrip() + '\n\n'
-        lines = ['<!-- results -->', '',
-                 f'Buchner 2002: impact peak P = {d_peak:.3f} at T = {d_peak_T:.3f}.', '',
+        lines = [f'Buchner 2002: impact peak P = {d_peak:.3f} at T = {d_peak_T:.3f}.', '',
                  '| code | H/N | wall s | arrival T | impact peak | at T | peak error | T error | RMS | raw max |',
                  '|---|---|---|---|---|---|---|---|---|---|']
         for r in rows:
@@ -146,7 +144,7 @@ def main():
         for name, title in (('pressure', 'wall pressure'), ('errorVsTime', 'speed against accuracy')):
             shutil.copy(os.path.join(cases_dir, name + '.png'), os.path.join(images, name + '.png'))
             lines.append(f'![{title}](images/{name}.png)')
-        open(readme, 'w').write(head + '\n'.join(lines) + '\n')
+        replace_section(readme, 'results', '\n'.join(lines))
 
 
 if __name__ == '__main__':

@@ -21,6 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, foam_value  # noqa: E402
+from analysis import replace_section, threads  # noqa: E402
 
 
 def value(case, path, entry):
@@ -63,13 +64,8 @@ def analyse(case):
 
 def write_readme(path, results, times):
     """The table under the README's results marker: L2 error per N and t."""
-    text = open(path).read() if os.path.exists(path) else ''
-    head = text.split('<!-- results -->')[0].rstrip() + '\n\n'
-    lines = ['<!-- results -->', '',
-             'L2 error of u_x over the particles / u_max (steady centre-line speed), '
-             'written by `./Allrun` (scripts/morris.py); wall s is sphFoam\'s WallTime on '
-             + (f"OMP_NUM_THREADS={os.environ['OMP_NUM_THREADS']}" if 'OMP_NUM_THREADS' in os.environ
-                else f'{os.cpu_count()} cores') + ':', '',
+    lines = ['L2 error of u_x over the particles / u_max (steady centre-line speed), '
+             f'written by `./Allrun` (scripts/morris.py); wall s is sphFoam\'s WallTime on {threads()}:', '',
              '| h/dx | N across | particles | wall s | ' + ' | '.join(f't = {t:g} s' for t in times) + ' |',
              '|---|---|---|---|' + '---|'*len(times)]
     for r in results:
@@ -77,9 +73,8 @@ def write_readme(path, results, times):
         cells = [f"{by_t[round(t, 9)]:.4f}" if round(t, 9) in by_t else '-' for t in times]
         wall = f"{r['wall']:.1f}" if r['wall'] is not None else '-'
         lines.append(f"| {r['hByDx']:g} | {r['N']} | {r['rows'][-1]['n'] if r['rows'] else 0} | {wall} | " + ' | '.join(cells) + ' |')
-    lines += ['', '![profiles](images/poiseuille.png)', '']
-    with open(path, 'w') as f:
-        f.write(head + '\n'.join(lines))
+    lines += ['', '![profiles](images/poiseuille.png)']
+    replace_section(path, 'results', '\n'.join(lines))
 
 
 def main():

@@ -19,6 +19,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field, foam_value  # noqa: E402
 from initTaylorGreen import velocity  # noqa: E402
+from analysis import replace_section, threads  # noqa: E402
 
 
 # A run that wrote no time after the start
@@ -83,17 +84,12 @@ def main():
                 for row in r['rows']:
                     f.write(f"{r['case']},{r['N']},{row['t']:g},{row['umax']:.6g},{row['exact']:.6g},{row['l1']:.6g}\n")
     if args.readme:
-        text = open(args.readme).read() if os.path.exists(args.readme) else ''
-        head = text.split('<!-- results -->')[0].rstrip() + '\n\n'
-        threads = (f"OMP_NUM_THREADS={os.environ['OMP_NUM_THREADS']}" if 'OMP_NUM_THREADS' in os.environ
-                   else 'the default OpenMP threads')
-        lines = ['<!-- results -->', '',
-                 f'Written by `./Allrun` (scripts/compareDecay.py); wall s is sphFoam\'s WallTime on {threads}:', '',
+        lines = [f'Written by `./Allrun` (scripts/compareDecay.py); wall s is sphFoam\'s WallTime on {threads()}:', '',
                  '| code | N x N | wall s | decay rate (exact ' + f"{res[0]['rate']:.4f}" + ') | error | '
                  'max abs(u)/U at the end (exact) | L1 error at the end |',
                  '|---|---|---|---|---|---|---|']
         for r in res:
-            last = r['rows'][-1] if r['rows'] else NONE if r['rows'] else NONE
+            last = r['rows'][-1] if r['rows'] else NONE
             wall = f"{r['wall']:.1f}" if r['wall'] is not None else '-'
             if r['failed']:
                 lines.append(f"| {r['code']} | {r['N']} | {wall} | failed after t = {last['t']:g} s "
@@ -101,9 +97,8 @@ def main():
                 continue
             lines.append(f"| {r['code']} | {r['N']} | {wall} | {r['fit']:.4f} | {100*(r['fit']/r['rate'] - 1):+.2f} % | "
                          f"{last['umax']:.4f} ({last['exact']:.4f}) | {last['l1']:.4f} |")
-        lines += ['', '![decay](images/taylorGreen.png)', '']
-        with open(args.readme, 'w') as f:
-            f.write(head + '\n'.join(lines))
+        lines += ['', '![decay](images/taylorGreen.png)']
+        replace_section(args.readme, 'results', '\n'.join(lines))
     if args.png:
         os.makedirs(os.path.dirname(os.path.abspath(args.png)), exist_ok=True)
         import matplotlib
