@@ -13,8 +13,8 @@
 #                              or a path); with T=, drawn at the times nearest T
 #   --lines VTK                line data drawn black (skeletons, paths)
 #   --no-fluid                 only targets and lines (one picture, NAME.png)
-#   --walls auto|yes|no        the boundary particles sphFoam wrote
-#                              (postProcessing/<cloud>Walls; auto: in 2D only)
+#   --walls auto|yes|no        the boundary particles sphFoam wrote (the cloud
+#                              <cloud>Walls; auto: in 2D only; yes: required)
 #   --look X,Y,Z --up X,Y,Z    3D: where the camera is seen from the scene's
 #                              centre (default 0.25,-1,0.35: from -y, above), up
 #   --require A,B,...          fail unless the cloud has these arrays
@@ -105,7 +105,7 @@ fluid = None
 times = [0.0]
 if not args.no_fluid:
     clouds = sorted(s for s in glob.glob(os.path.join(case, 'VTK', 'lagrangian', '*', '*.vtp.series'))
-                    if 'Control' not in os.path.basename(s))
+                    if not re.search(r'(Control|Walls)\.vtp\.series$', s))
     if not clouds:
         fail(f'no cloud series under {case}/VTK/lagrangian (run foamToVTK)')
     cloudName = os.path.basename(os.path.dirname(clouds[0]))
@@ -202,16 +202,18 @@ def show_points(source, radius, colour=None):
     return source, d
 
 
-# Boundary particles (postProcessing/<cloud>Walls, written at the run's
-# first write), grey
+# Boundary particles (the cloud <cloud>Walls sphFoam writes at every write
+# time), grey
 if fluid is not None and (args.walls == 'yes' or (args.walls == 'auto' and planar)):
-    wallFiles = glob.glob(os.path.join(case, 'postProcessing', cloudName + 'Walls', '*.vtk'))
-    if wallFiles:
-        walls = LegacyVTKReader(FileNames=[max(wallFiles, key=os.path.getmtime)])
-        walls.UpdatePipeline()
-        print(f'ParaView read {len(wallFiles)} wall files: '
-              f'{walls.GetDataInformation().GetNumberOfPoints()} boundary particles')
+    wallSeries = glob.glob(os.path.join(case, 'VTK', 'lagrangian', cloudName + 'Walls', '*.vtp.series'))
+    if wallSeries:
+        walls = OpenDataFile(wallSeries[0])
+        walls.UpdatePipeline(times[-1])
+        print(f'ParaView read {walls.GetDataInformation().GetNumberOfPoints()} boundary particles')
         show_points(walls, 0.45*spacing, [0.55, 0.55, 0.55])
+    elif args.walls == 'yes':
+        fail(f'no boundary particles under {case}/VTK/lagrangian/{cloudName}Walls')
+
 
 # Targets: a translucent surface in 3D, its outline in the plane in 2D
 targets = []

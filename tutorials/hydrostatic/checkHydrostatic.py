@@ -4,7 +4,7 @@
 Usage: checkHydrostatic.py CASE [--max-p-error E] [--max-rms-error E]
                                [--max-density-error E] [--max-mean-density-error E]
                                [--max-noise E] [--min-noise E]
-                               [--max-probe-error E]
+                               [--max-probe-error E] [--max-wall-error E]
 
 H is the free surface of the initial column (top particle + dx/2); p(y) is
 compared over the particles below the top two layers (where the summation
@@ -17,6 +17,11 @@ slope. Exits 1 if a bound given on the command line is exceeded (or, for
 a run that must be noisy, the noise is below --min-noise). With `probes` in
 the cloud's properties, each probe's last pressure against rho0 g (H - y)
 (0 above the surface), probes within 2 dx of the surface left out.
+The boundary particles (the cloud sphWalls at the last time) must be the
+lattice points, spacing dx, behind the box's walls within the kernel
+support 2 h (counted here from the box alone), and their written pressure
+(the wall model's, for those with fluid in reach) is compared binned like
+the fluid's against rho0 g (H - y).
 """
 import argparse
 import os
@@ -38,6 +43,7 @@ ap.add_argument('--max-mean-density-error', type=float)
 ap.add_argument('--max-noise', type=float)
 ap.add_argument('--min-noise', type=float)
 ap.add_argument('--max-probe-error', type=float)
+ap.add_argument('--max-wall-error', type=float)
 ap.add_argument('--rho0', type=float, default=1000)
 ap.add_argument('--g', type=float, default=9.81)
 ap.add_argument('--readme', help='write the measures into this README\'s results section')
@@ -68,6 +74,31 @@ fit = np.polyfit(x[inner, 1], p[inner], 1)
 noise = np.sqrt(np.mean((p[inner] - np.polyval(fit, x[inner, 1]))**2)) / scale
 ke = [0.5 * (cloud(d, 'mass') * (cloud(d, 'U')**2).sum(axis=1)).sum() for _, d in times[1:]]
 
+# The boundary particles: where they are, against the lattice band round
+# the box (from the mesh's bounds here, not the solver's sampler), and
+# their pressure where fluid is in reach
+walls = os.path.join(last, 'lagrangian', 'sphWalls')
+wallErr = None
+if os.path.isfile(os.path.join(walls, 'p')):   # adami2012's layers
+    xw = read_positions(os.path.join(walls, 'positions'))
+    pw = read_cloud_field(os.path.join(walls, 'p'))
+    support = 2 * cloud(times[0][1], 'h').max()
+    step = np.diff(np.unique(np.round(x0[:, 0], 12))).min()   # sphInit's lattice spacing
+    meshPoints = read_cloud_field(os.path.join(args.case, 'constant', 'polyMesh', 'points'))[:, :2]
+    lo, hi = meshPoints.min(0), meshPoints.max(0)
+    ij = np.stack(np.meshgrid(*(np.arange(np.floor((a - support) / step), np.ceil((b + support) / step))
+                                for a, b in zip(lo, hi)), indexing='ij'), -1).reshape(-1, 2)
+    lattice = lo + step / 2 + ij * step
+    dBox = np.linalg.norm(np.maximum(np.maximum(lo - lattice, lattice - hi), 0), axis=1)
+    band = lattice[(dBox > 0) & (dBox < support)]
+    key = lambda a: set(map(tuple, np.round(a[:, :2] / step * 2).astype(int)))
+    wallsMatch = len(xw) == len(band) and key(xw) == key(band)
+    near = np.array([np.hypot(*(x[:, :2] - w[:2]).T).min() < support for w in xw])
+    wsel = near & (xw[:, 1] < H - 2 * dx)
+    wdev = (pw - args.rho0 * args.g * np.maximum(H - xw[:, 1], 0))[wsel] / scale
+    wbins = np.digitize(xw[wsel, 1], np.arange(xw[:, 1].min(), H - 2 * dx + 1e-12, 2 * dx))
+    wallErr = max(abs(wdev[wbins == b].mean()) for b in np.unique(wbins))
+
 print(f'hydrostatic: t = {t:g} s, {len(x)} particles (initially {len(x0)}), H = {H:.4f} m')
 print(f'  p(y) profile error (bins of 2 dx)     = {profile.max():.4f}')
 print(f'  particle pressure error: RMS {rmsErr:.4f}, max {pErr.max():.4f}  (of rho0 g H)')
@@ -75,6 +106,9 @@ print(f'  pressure noise about p(y)\'s own line  = {noise:.4f}  (its slope {-fit
 print(f'  max |rho/rho0 - 1| (inner)           = {rhoErr:.5f}')
 print(f'  mean |rho/rho0 - 1| (inner)          = {rhoMean:.5f}')
 print(f'  mass: initial {m0.sum():.12g}, final {m.sum():.12g}, equal: {m0.sum() == m.sum()}')
+if wallErr is not None:
+    print(f'  boundary particles: {len(xw)}, the lattice band behind the walls: {len(band)}, same points: {wallsMatch}')
+    print(f'  wall pressure p(y) error (bins of 2 dx, {wsel.sum()} with fluid in reach) = {wallErr:.4f}')
 print(f'  kinetic energy at write times: ' + ' '.join(f'{k:.3g}' for k in ke))
 probeErr = None
 if os.path.isdir(os.path.join(args.case, 'postProcessing', 'probes')):
@@ -107,6 +141,8 @@ if args.readme:
                 ("pressure noise about p(y)'s own line / rho0 g H", f'{noise:.4f}'),
                 ("slope of p(y)'s line / rho0 g", f'{-fit[0] / (args.rho0 * args.g):.3f}'),
                 ('max, mean abs(rho/rho0 - 1) below the top two layers', f'{rhoErr:.5f}, {rhoMean:.5f}'),
+                ('boundary particles: p(y) profile error / rho0 g H',
+                 'no wall pressure' if wallErr is None else f'{wallErr:.4f}'),
                 ('particles at the end (seeded)', f'{len(x)} ({len(x0)})'),
                 ('mass at the end equal to the seeded mass', f'{m0.sum() == m.sum()}')]
     replace_section(args.readme, 'results',
@@ -117,6 +153,13 @@ if args.readme:
 
 fail = []
 if len(x) != len(x0): fail.append('particles lost')
+if args.max_wall_error is not None:
+    if wallErr is None:
+        fail.append('no boundary particles with pressure written (sphWalls/p)')
+    elif not wallsMatch:
+        fail.append(f'boundary particles: {len(xw)} written, not the {len(band)} lattice points behind the walls')
+    elif wallErr > args.max_wall_error:
+        fail.append(f'wall pressure error {wallErr:.4f} > {args.max_wall_error}')
 if args.max_p_error is not None and profile.max() > args.max_p_error:
     fail.append(f'profile error {profile.max():.4f} > {args.max_p_error}')
 if args.max_rms_error is not None and rmsErr > args.max_rms_error:

@@ -2,6 +2,7 @@
 """Compare a run's cloud with a reference run's at every time both wrote.
 
 Usage: compareClouds.py REFERENCE CASE [--max-dx DX] [--until T] [--label L]
+                        [--cloud NAME]
 
 Particles are matched by origId. At every common time the particle counts
 and the total masses must be equal (masses to 1e-12 relative); up to time T
@@ -18,8 +19,8 @@ sys.path.insert(0, os.path.join(os.environ['SPH_PROJECT_DIR'], 'etc', 'python'))
 from foamio import time_dirs, read_positions, read_cloud_field  # noqa: E402
 
 
-def load(case, name):
-    d = os.path.join(case, name, 'lagrangian', 'sph')
+def load(case, name, cloud):
+    d = os.path.join(case, name, 'lagrangian', cloud)
     ids = read_cloud_field(os.path.join(d, 'origId')).astype(int)
     order = np.argsort(ids)
     return (ids[order], read_positions(os.path.join(d, 'positions'))[order],
@@ -33,16 +34,17 @@ def main():
     ap.add_argument('--max-dx', type=float, default=1e-10)
     ap.add_argument('--until', type=float, default=float('inf'))
     ap.add_argument('--label', default='')
+    ap.add_argument('--cloud', default='sph')
     args = ap.parse_args()
     ref = {os.path.basename(d): t for t, d in time_dirs(args.reference)
-           if os.path.isdir(os.path.join(d, 'lagrangian', 'sph'))}
+           if os.path.isdir(os.path.join(d, 'lagrangian', args.cloud))}
     ok, worst, n = True, 0.0, 0
     for t, d in time_dirs(args.case):
         name = os.path.basename(d)
-        if name not in ref or not os.path.isdir(os.path.join(d, 'lagrangian', 'sph')):
+        if name not in ref or not os.path.isdir(os.path.join(d, 'lagrangian', args.cloud)):
             continue
-        ia, xa, ma = load(args.reference, name)
-        ib, xb, mb = load(args.case, name)
+        ia, xa, ma = load(args.reference, name, args.cloud)
+        ib, xb, mb = load(args.case, name, args.cloud)
         same = len(ia) == len(ib) and np.array_equal(ia, ib)
         dm = abs(mb.sum() - ma.sum())/ma.sum()
         dx = np.abs(xa - xb).max() if same else float('inf')

@@ -87,7 +87,7 @@ Foam::sphCloud::sphCloud
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
-    wallsWritten_(false),
+    writeWalls_(dict_.getOrDefault<bool>("writeWalls", true)),
     nListBuilds_(0),
     controlSeconds_(0)
 {

@@ -67,6 +67,7 @@ SourceFiles
 #include "periodicHalo.H"
 #include "processorHalo.H"
 #include "wallMesh.H"
+#include "wallCloudWriter.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 
@@ -161,8 +162,10 @@ private:
     //- Particles found outside the mesh at write times (must stay 0)
     label nLost_;
 
-    //- The boundary particles have been written (writeWalls)
-    mutable bool wallsWritten_;
+    //- Write the boundary particles with the fluid (`writeWalls`,
+    //  default true), through wallCloud_, placed at the first write
+    bool writeWalls_;
+    mutable autoPtr<wallCloudWriter> wallCloud_;
 
     //- Times the neighbour lists were built
     label nListBuilds_;
@@ -425,13 +428,11 @@ public:
         //  uniform/<name>ControlOrigins, if there is control
         void writeControl() const;
 
-        //- Write the boundary particles the fluid feels (positions, the
-        //  mass each stands for, and the wall model's pressure, density
-        //  and wall velocity where it has them) as a VTK point cloud,
-        //  postProcessing/<name>Walls/<name>Walls_<time index>.vtk, at a
-        //  run's first write (they do not move; a large 3D tank has
-        //  hundreds of thousands): behind the walls, outside every cell,
-        //  they cannot be a cloud of the mesh
+        //- Write the boundary particles the fluid feels as the cloud
+        //  <name>Walls at every write time (positions, the mass each
+        //  stands for, h, and the wall model's pressure, density and wall
+        //  velocity where it has them), so foamToVTK and ParaView show the
+        //  walls, and their pressure, beside the fluid
         void writeWalls() const;
 };
 

@@ -153,38 +153,16 @@ void Foam::sphCloud::writeFields() const
 void Foam::sphCloud::writeWalls() const
 {
     const sphFluidState& s = state_;
-    // Every processor holds all of them: the master writes
-    if (wallsWritten_ || !Pstream::master() || s.xb.empty()) return;
-    wallsWritten_ = true;
-    const Time& time = mesh_.time();
-    const fileName dir(time.globalPath()/"postProcessing"/(name() + "Walls"));
-    mkDir(dir);
-    OFstream os(dir/(name() + "Walls_" + Foam::name(time.timeIndex()) + ".vtk"));
-    os.precision(10);
-    const label n = s.xb.size();
-    os  << "# vtk DataFile Version 3.0" << nl
-        << name() << " boundary particles at t = " << time.timeName() << nl
-        << "ASCII" << nl << "DATASET POLYDATA" << nl
-        << "POINTS " << n << " double" << nl;
-    for (const point& x : s.xb) os << x.x() << ' ' << x.y() << ' ' << x.z() << nl;
-    os  << "VERTICES " << n << ' ' << 2*n << nl;
-    for (label b = 0; b < n; ++b) os << "1 " << b << nl;
-    os  << "POINT_DATA " << n << nl;
-    auto scalars = [&](const char* field, const scalarField& f)
-    {
-        if (f.size() != n) return;
-        os  << "SCALARS " << field << " double 1" << nl << "LOOKUP_TABLE default" << nl;
-        for (const scalar v : f) os << v << nl;
-    };
-    scalars("mass", s.mb);
-    scalars("h", s.hb);
-    scalars("p", s.pb);
-    scalars("rho", s.rhob);
-    if (s.Uw.size() == n)
-    {
-        os  << "VECTORS Uw double" << nl;
-        for (const vector& u : s.Uw) os << u.x() << ' ' << u.y() << ' ' << u.z() << nl;
-    }
+    if (!writeWalls_ || returnReduce(s.xb.empty(), andOp<bool>())) return;
+    if (!wallCloud_.valid()) wallCloud_.reset(new wallCloudWriter(mesh_, s.xb));
+    HashTable<const scalarField*> scalars;
+    scalars.set("mass", &s.mb);
+    scalars.set("h", &s.hb);
+    scalars.set("p", &s.pb);
+    scalars.set("rho", &s.rhob);
+    HashTable<const vectorField*> vectors;
+    vectors.set("Uw", &s.Uw);
+    wallCloud_->write(name() + "Walls", scalars, vectors);
 }
 
 
