@@ -19,8 +19,6 @@ import sys
 import numpy as np
 
 # The project's shared readers (etc/python); SPH_PROJECT_DIR comes from etc/bashrc
-sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
-    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
 from foamio import time_dirs, read_internal_field, read_positions  # noqa: E402
 
 def front_interfoam(x, alpha, dx):

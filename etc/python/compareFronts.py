@@ -29,8 +29,6 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(
-    os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
 from analysis import replace_section  # noqa: E402
 
 G, A = 9.81, 0.146
@@ -38,7 +36,9 @@ TANKS = {'tank4a': (4.0, 3.0), 'tank16a': (16.0, np.inf)}   # L/a, max T
 PRIMARY = 'martinMoyce_a2.25in'
 T_ALIGN, Z_ALIGN = 1.19, 1.44
 HERE = os.path.dirname(os.path.abspath(__file__))
-EXP_CSV = os.path.join(HERE, '..', 'data', 'surge_front.csv')
+# The dam-break tutorial's experimental data
+EXP_CSV = os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(HERE, '..', '..')),
+                       'tutorials', 'damBreak', 'data', 'surge_front.csv')
 
 
 def dimensionless(t, x):
@@ -259,7 +259,7 @@ def write_readme(path, run_dir, tables):
     import shutil
     images = os.path.join(os.path.dirname(os.path.abspath(path)), 'images')
     os.makedirs(images, exist_ok=True)
-    lines = ['Written by `./Allrun` (scripts/compareFronts.py) from the cases it ran;',
+    lines = ['Written by `./Allrun` (etc/python/compareFronts.py) from the cases it ran;',
              'rerun it to regenerate. Dimensionless front Z = x/a against',
              'T = t sqrt(2g/a); RMS errors in Z at the experiment\'s times (raw time',
              'origin, aligned so that Z = 1.44 at T = 1.19, and against the finest',
