@@ -15,6 +15,8 @@ threads()                    the OpenMP threads of the runs, in words
 pop_readme(argv)             '--readme FILE' out of the arguments
 report(rows, cols, readme, by, intro)  print the table and, with a README,
                              write it (and intro) into its results section
+run_time(readme, seconds)    how long the tutorial's Allrun took, into its
+                             README (also: analysis.py runtime README SECONDS)
 COST_COLUMNS                 the cost columns of with_cost/solver_timing
 tradeoff(ax, rows, x, y, ylabel)  control against realism: each family's
                              sweep as a line, its variants as open markers
@@ -114,6 +116,16 @@ def report(rows, cols, readme=None, by=None, intro=''):
         print(f'  -> {readme}')
 
 
+def run_time(readme, seconds):
+    """Write into the README's 'run time' section how long its Allrun took
+    (the script's own $SECONDS), on how many threads and cores, and when."""
+    import datetime
+    m, sec = divmod(int(round(float(seconds))), 60)
+    replace_section(readme, 'run time',
+                    f'The last `./Allrun` took {m} min {sec:02d} s of wall time, with {threads()} '
+                    f'({datetime.date.today().isoformat()}).', 'the Allrun (analysis.run_time)')
+
+
 def components(n, edges):
     """Number of connected pieces of a graph on n nodes (union-find)."""
     parent = list(range(n))
@@ -185,3 +197,10 @@ def tradeoff(ax, rows, x, y, ylabel):
     ax.set_title('control against realism (seed Figure 2-4, measured)', fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
+
+
+if __name__ == '__main__':   # analysis.py runtime README SECONDS
+    import sys
+    if len(sys.argv) != 4 or sys.argv[1] != 'runtime':
+        sys.exit('Usage: analysis.py runtime README SECONDS')
+    run_time(sys.argv[2], sys.argv[3])
