@@ -16,8 +16,6 @@ License
 #include "tetIndices.H"
 #include "passiveParticleCloud.H"
 #include "Map.H"
-#include "OSspecific.H"
-#include "OFstream.H"
 
 Foam::label Foam::sphCloud::findCell(const point& p) const
 {
