@@ -252,6 +252,63 @@ def plot_tank(rows, exp, tank, out_dir):
     plt.close(fig)
 
 
+def findings(tables):
+    """What the tables say, as sentences computed from them: the implicit
+    solvers against WCSPH at the finest resolution all three ran (steps,
+    wall time, fronts, compression), the time shift and aligned errors of
+    the codes in the 4a tank, and the no-slip walls against free-slip in
+    the long tank. Nothing is said of a comparison the run did not make."""
+    out = []
+    by = {tank: {(r['code'], r['N']): r for r in rows} for tank, rows in tables}
+    t4 = by.get('tank4a', {})
+    common = [N for (c, N) in t4 if c == 'sph'
+              and ('dfsph', N) in t4 and ('iisph', N) in t4]
+    if common:
+        N = max(common)
+        w = t4[('sph', N)]
+        parts = []
+        for code in sorted(c for c, n in t4 if n == N and c not in ('sph', 'interFoam')
+                           and '+' not in c):
+            r = t4[(code, N)]
+            parts.append(f"{code} {w['steps']/r['steps']:.1f}x fewer steps and "
+                         f"{w['wall_s']/r['wall_s']:.1f}x less wall time, aligned RMS "
+                         f"{r['aligned_rms'] - w['aligned_rms']:+.3f}, peak compression "
+                         f"{r['peak_compression']:.1f} %")
+        out.append(f"- 4a tank at a/{N}, against WCSPH (single runs; tests/benchmark/run alternates them, "
+                   f"best of several; peak compression "
+                   f"{w['peak_compression']:.1f} %): " + '; '.join(parts) + '.')
+    # The study's resolutions (those WCSPH ran); the finer FINE_CODES runs apart
+    study = {N for (c, N) in t4 if c == 'sph'}
+    sph = [r for (c, N), r in t4.items() if c != 'interFoam' and '+' not in c and N in study]
+    ifo = [r for (c, N), r in t4.items() if c == 'interFoam']
+    if sph and ifo:
+        def rng(rows, k):
+            lo, hi = min(r[k] for r in rows), max(r[k] for r in rows)
+            return f'{lo:.3f}' if f'{lo:.3f}' == f'{hi:.3f}' else f'{lo:.3f}-{hi:.3f}'
+        out.append(f"- 4a tank: the time shift in T that aligns a code with the experiment is "
+                   f"{rng(sph, 'T_shift')} (SPH) and {rng(ifo, 'T_shift')} (interFoam); aligned RMS "
+                   f"{rng(sph, 'aligned_rms')} (SPH) and {rng(ifo, 'aligned_rms')} (interFoam).")
+    fine = sorted(((c, N), r) for (c, N), r in t4.items() if study and N > max(study))
+    if fine:
+        out.append('- 4a tank, finer than the study (`FINE_CODES`): ' + '; '.join(
+            f"{c} a/{N} peak compression {r['peak_compression']:.1f} %, aligned RMS {r['aligned_rms']:.3f}"
+            for (c, N), r in fine) + '.')
+    t16 = by.get('tank16a', {})
+    slip = []
+    for (c, N), r in sorted(t16.items()):
+        if c.endswith('+noSlip') and (c[:-len('+noSlip')], N) in t16:
+            f = t16[(c[:-len('+noSlip')], N)]
+            slip.append(f"{f['code']} a/{N} {f['diff_finest_interFoam']:.3f} -> "
+                        f"{r['diff_finest_interFoam']:.3f} (aligned {f['aligned_rms']:.3f} -> "
+                        f"{r['aligned_rms']:.3f})")
+    if slip:
+        ref = max((r for (c, N), r in t16.items() if c == 'interFoam'), key=lambda r: r['N'])
+        out.append(f"- 16a tank, `slip noSlip` walls against free-slip: RMS difference from "
+                   f"interFoam a/{ref['N']} " + ', '.join(slip) +
+                   f"; interFoam a/{ref['N']}'s own aligned RMS {ref['aligned_rms']:.3f}.")
+    return out
+
+
 def write_readme(path, run_dir, tables):
     """The tutorial's README: what ran, then per tank the table and charts,
     between '<!-- results -->' and '<!-- end results -->'; the rest of the
@@ -290,6 +347,9 @@ def write_readme(path, run_dir, tables):
                         os.path.join(images, f'{tank}-{name}.png'))
             lines.append(f'![{title}](images/{tank}-{name}.png)')
         lines.append('')
+    found = findings(tables)
+    if found:
+        lines += ['## What the tables say', '', 'Computed from the tables above by compareFronts.py:', ''] + found + ['']
     replace_section(path, 'results', '\n'.join(lines), by='compareFronts.py',
                     title='Dam break: SPH (WCSPH, DFSPH, IISPH) and interFoam against Martin & Moyce')
 
