@@ -60,16 +60,27 @@ t, last = times[-1]
 x = read_positions(os.path.join(last, 'lagrangian', 'sph', 'positions'))
 p, rho, m, U = (cloud(last, f) for f in ('p', 'rho', 'mass', 'U'))
 inner = x[:, 1] < H - 2 * dx
-exact = args.rho0 * args.g * (H - x[:, 1])
 scale = args.rho0 * args.g * H
+
+
+def hydrostatic(y):
+    """rho0 g (H - y), 0 above the surface."""
+    return args.rho0 * args.g * np.maximum(H - y, 0)
+
+
+def profile_error(y, dev, start):
+    """The largest |mean deviation| in bins two spacings high from start
+    up to the top two layers: the error of the p(y) curve."""
+    bins = np.digitize(y, np.arange(start, H - 2 * dx + 1e-12, 2 * dx))
+    return max(abs(dev[bins == b].mean()) for b in np.unique(bins))
+
+
+exact = hydrostatic(x[:, 1])
 pErr = np.abs(p - exact)[inner] / scale
 rmsErr = np.sqrt(np.mean(pErr**2))
 rhoErr = np.abs(rho / args.rho0 - 1)[inner].max()
 rhoMean = np.abs(rho / args.rho0 - 1)[inner].mean()
-edges = np.arange(0, H - 2 * dx + 1e-12, 2 * dx)
-bins = np.digitize(x[inner, 1], edges)
-dev = (p - exact)[inner] / scale
-profile = np.array([abs(dev[bins == b].mean()) for b in np.unique(bins)])
+profile = profile_error(x[inner, 1], (p - exact)[inner] / scale, 0)
 fit = np.polyfit(x[inner, 1], p[inner], 1)
 noise = np.sqrt(np.mean((p[inner] - np.polyval(fit, x[inner, 1]))**2)) / scale
 ke = [0.5 * (cloud(d, 'mass') * (cloud(d, 'U')**2).sum(axis=1)).sum() for _, d in times[1:]]
@@ -95,12 +106,10 @@ if os.path.isfile(os.path.join(walls, 'p')):   # adami2012's layers
     wallsMatch = len(xw) == len(band) and key(xw) == key(band)
     near = np.array([np.hypot(*(x[:, :2] - w[:2]).T).min() < support for w in xw])
     wsel = near & (xw[:, 1] < H - 2 * dx)
-    wdev = (pw - args.rho0 * args.g * np.maximum(H - xw[:, 1], 0))[wsel] / scale
-    wbins = np.digitize(xw[wsel, 1], np.arange(xw[:, 1].min(), H - 2 * dx + 1e-12, 2 * dx))
-    wallErr = max(abs(wdev[wbins == b].mean()) for b in np.unique(wbins))
+    wallErr = profile_error(xw[wsel, 1], (pw - hydrostatic(xw[:, 1]))[wsel] / scale, xw[:, 1].min())
 
 print(f'hydrostatic: t = {t:g} s, {len(x)} particles (initially {len(x0)}), H = {H:.4f} m')
-print(f'  p(y) profile error (bins of 2 dx)     = {profile.max():.4f}')
+print(f'  p(y) profile error (bins of 2 dx)     = {profile:.4f}')
 print(f'  particle pressure error: RMS {rmsErr:.4f}, max {pErr.max():.4f}  (of rho0 g H)')
 print(f'  pressure noise about p(y)\'s own line  = {noise:.4f}  (its slope {-fit[0] / (args.rho0 * args.g):.3f} rho0 g)')
 print(f'  max |rho/rho0 - 1| (inner)           = {rhoErr:.5f}')
@@ -115,7 +124,7 @@ if os.path.isdir(os.path.join(args.case, 'postProcessing', 'probes')):
     locs, pt, pv = read_probes(args.case, 'p')
     y = locs[:, 1]
     away = np.abs(y - H) > 2 * dx
-    want = args.rho0 * args.g * np.maximum(H - y, 0)
+    want = hydrostatic(y)
     errs = np.abs(pv[-1] - want) / scale
     probeErr = errs[away].max()
     print(f'  probes at t = {pt[-1]:g} s (of rho0 g H): ' + ', '.join(
@@ -136,7 +145,7 @@ except ImportError:
     print('  (matplotlib missing: no chart)')
 
 if args.readme:
-    measures = [('p(y) profile error (bins of 2 dx) / rho0 g H', f'{profile.max():.4f}'),
+    measures = [('p(y) profile error (bins of 2 dx) / rho0 g H', f'{profile:.4f}'),
                 ('particle pressure error / rho0 g H: RMS, max', f'{rmsErr:.4f}, {pErr.max():.4f}'),
                 ("pressure noise about p(y)'s own line / rho0 g H", f'{noise:.4f}'),
                 ("slope of p(y)'s line / rho0 g", f'{-fit[0] / (args.rho0 * args.g):.3f}'),
@@ -160,8 +169,8 @@ if args.max_wall_error is not None:
         fail.append(f'boundary particles: {len(xw)} written, not the {len(band)} lattice points behind the walls')
     elif wallErr > args.max_wall_error:
         fail.append(f'wall pressure error {wallErr:.4f} > {args.max_wall_error}')
-if args.max_p_error is not None and profile.max() > args.max_p_error:
-    fail.append(f'profile error {profile.max():.4f} > {args.max_p_error}')
+if args.max_p_error is not None and profile > args.max_p_error:
+    fail.append(f'profile error {profile:.4f} > {args.max_p_error}')
 if args.max_rms_error is not None and rmsErr > args.max_rms_error:
     fail.append(f'RMS pressure error {rmsErr:.4f} > {args.max_rms_error}')
 if args.max_density_error is not None and rhoErr > args.max_density_error:
