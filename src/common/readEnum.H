@@ -24,6 +24,7 @@ Description
 #include "dictionary.H"
 #include "Enum.H"
 #include "error.H"
+#include "keywords.H"
 
 namespace Foam
 {
@@ -37,7 +38,26 @@ EnumType readEnum
     const EnumType deflt
 )
 {
-    const word w = dict.getOrDefault<word>(keyword, names[deflt]);
+    const word w = keywords::getOrDefault<word>(dict, keyword, names[deflt]);
+    if (!names.found(w))
+    {
+        FatalIOErrorInFunction(dict)
+            << keyword << ' ' << w << ": unknown (valid: "
+            << names.sortedToc() << ")" << exit(FatalIOError);
+    }
+    return names[w];
+}
+
+//- The same without a default: the keyword must be given
+template<class EnumType>
+EnumType readEnum
+(
+    const Enum<EnumType>& names,
+    const word& keyword,
+    const dictionary& dict
+)
+{
+    const word w = keywords::get<word>(dict, keyword);
     if (!names.found(w))
     {
         FatalIOErrorInFunction(dict)

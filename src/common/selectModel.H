@@ -23,6 +23,7 @@ Description
 #define selectModel_H
 
 #include "dictionary.H"
+#include "keywords.H"
 #include "autoPtr.H"
 #include "error.H"
 
@@ -37,7 +38,7 @@ autoPtr<Base> selectModel
     Args&&... args
 )
 {
-    const word modelType(dict.get<word>("type"));
+    const word modelType(keywords::get<word>(dict, "type"));
 
     auto cstrIter = Base::dictionaryConstructorTablePtr_->cfind(modelType);
 

@@ -10,19 +10,21 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "readGravitationalAcceleration.H"
+#include "keywords.H"
+#include "inputScan.H"
 
 // deltaT is the first step and maxDeltaT caps the adaptive one; both and
 // minDeltaT are checked here, before the cloud is built
 const dictionary& controlDict = runTime.controlDict();
-const scalar deltaT0 = controlDict.get<scalar>("deltaT");
+const scalar deltaT0 = keywords::get<scalar>(controlDict, "deltaT");
 const scalar maxDeltaT =
-    controlDict.getOrDefault<scalar>("maxDeltaT", deltaT0);
+    keywords::getOrDefault<scalar>(controlDict, "maxDeltaT", deltaT0);
 const label reportInterval =
-    controlDict.getOrDefault<label>("reportInterval", 1);
+    keywords::getOrDefault<label>(controlDict, "reportInterval", 1);
 
 // A step at or below minDeltaT (or not a number) means the run has become
 // unstable: stop with the last written time as the last good state
-const scalar minDeltaT = controlDict.getOrDefault<scalar>("minDeltaT", 0);
+const scalar minDeltaT = keywords::getOrDefault<scalar>(controlDict, "minDeltaT", 0);
 
 if (!(deltaT0 > 0) || !(maxDeltaT > 0))
 {
@@ -46,6 +48,7 @@ if (reportInterval < 1)
         << exit(FatalIOError);
 }
 
+inputScan::file(runTime.path()/runTime.constant()/(cloudName + "Properties"));
 Info<< "Constructing SPH cloud " << cloudName << nl << endl;
 sphCloud cloud(cloudName, mesh, g.value());
 autoPtr<pressureSolver> solver(pressureSolver::New(cloud));
@@ -56,3 +59,25 @@ regimeMonitor regime;
 
 // The cloud's `probes` (none: nothing sampled)
 cloudProbes probes(cloud);
+
+// Every keyword given was read by a model: a misspelt or misplaced one is an
+// error naming it, not a setting silently ignored. controlDict also holds
+// the Time's own keywords (OpenFOAM v1912 db/Time/TimeIO.C, Time.C)
+keywords::check(cloud.dict());
+for
+(
+    const word& key
+  : {
+        "application", "startFrom", "startTime", "stopAt", "endTime",
+        "deltaT", "writeControl", "writeInterval", "writeFrequency",
+        "purgeWrite", "writeFormat", "writePrecision", "writeCompression",
+        "timeFormat", "timePrecision", "runTimeModifiable", "adjustTimeStep",
+        "graphFormat", "writeVersion", "functions", "libs", "DebugSwitches",
+        "InfoSwitches", "OptimisationSwitches", "DimensionSets",
+        "DimensionedConstants", "profiling", "cacheTemporaryObjects"
+    }
+)
+{
+    keywords::markWhole(controlDict, key);
+}
+keywords::check(controlDict);

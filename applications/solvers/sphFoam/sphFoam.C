@@ -44,6 +44,7 @@ Usage
 #include "regimeMonitor.H"
 #include "cloudProbes.H"
 #include "IFstream.H"
+#include "inputScan.H"
 
 int main(int argc, char *argv[])
 {
@@ -56,6 +57,9 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
 
     const word cloudName(args.getOrDefault<word>("cloud", "sph"));
+    // Duplicates and numbers beyond any range refused before the Time
+    // parses the file (1e999 would raise SIGFPE there)
+    inputScan::file(args.rootPath()/args.globalCaseName()/"system"/"controlDict");
 
     // A write killed half-way is discarded; older cases' incomplete latest
     // times are moved aside before the Time picks its start

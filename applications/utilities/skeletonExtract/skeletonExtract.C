@@ -32,6 +32,8 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "keywords.H"
+#include "inputScan.H"
 #include "Time.H"
 #include "IOdictionary.H"
 #include "cpuTime.H"
@@ -69,6 +71,9 @@ int main(int argc, char *argv[])
     #include "createTime.H"
 
     const fileName dictFile = args.getOrDefault<fileName>("dict", "system/skeletonDict");
+    const fileName dictPath =
+        dictFile.isAbsolute() ? dictFile : runTime.path()/dictFile;
+    inputScan::file(dictPath);
     IOdictionary skeletonDict
     (
         IOobject
@@ -99,11 +104,11 @@ int main(int argc, char *argv[])
     DynamicList<fileName> dirs;
     for (const entry& e : skeletonDict)
     {
-        if (!e.isDict()) continue;
-        const dictionary& dict = e.dict();
+        // Each entry is a skeleton (a value here is refused as one)
+        const dictionary& dict = keywords::subDict(skeletonDict, e.keyword());
         const word& name = e.keyword();
         clockTime clock;
-        if (dict.found("frames"))
+        if (keywords::found(dict, "frames"))
         {
             const skeletonSequence seq(dict, surfaceDir);
             const scalar seconds = clock.timeIncrement();
@@ -124,6 +129,7 @@ int main(int argc, char *argv[])
             dirs.append(outDir/runTime.timeName()/name);
         }
     }
+    keywords::check(skeletonDict);
     for (size_t k = 0; k < skeletons.size(); ++k)
     {
         for (const fileName& f : skeletonVtkWriter::write(skeletons[k], dirs[k]))

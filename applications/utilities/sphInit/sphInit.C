@@ -26,6 +26,9 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "keywords.H"
+#include "inputScan.H"
+#include "readEnum.H"
 #include "Cloud.H"
 #include "sphParticle.H"
 #include "sphCloud.H"
@@ -75,6 +78,7 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
+    inputScan::file(runTime.path()/runTime.system()/"sphInitDict");
     IOdictionary initDict
     (
         IOobject("sphInitDict", runTime.system(), mesh, IOobject::MUST_READ)
@@ -83,9 +87,10 @@ int main(int argc, char *argv[])
     (
         args.getOrDefault<word>
         (
-            "cloud", initDict.getOrDefault<word>("cloud", "sph")
+            "cloud", keywords::getOrDefault<word>(initDict, "cloud", "sph")
         )
     );
+    inputScan::file(runTime.path()/runTime.constant()/(cloudName + "Properties"));
     IOdictionary cloudDict
     (
         IOobject
@@ -95,13 +100,13 @@ int main(int argc, char *argv[])
         )
     );
 
-    const scalar dx = initDict.get<scalar>("dx");
+    const scalar dx = keywords::get<scalar>(initDict, "dx");
     if (dx <= 0)
     {
         FatalIOErrorInFunction(initDict)
             << "dx must be positive, not " << dx << exit(FatalIOError);
     }
-    const scalar hByDx = initDict.getOrDefault<scalar>("hByDx", 1.3);
+    const scalar hByDx = keywords::getOrDefault<scalar>(initDict, "hByDx", 1.3);
     if (hByDx < 0.8 || hByDx > 3)
     {
         FatalIOErrorInFunction(initDict)
@@ -122,17 +127,17 @@ int main(int argc, char *argv[])
     }
     autoPtr<sphKernel> kernel
     (
-        sphKernel::New(cloudDict.subDict("kernel"), nDim)
+        sphKernel::New(keywords::subDict(cloudDict, "kernel"), nDim)
     );
     const scalar mLattice = kernel->latticeMass(rho0, dx, h);
 
     const latticeType lattice =
-        latticeNames.getOrDefault("lattice", initDict, latticeType::cartesian);
+        readEnum(latticeNames, "lattice", initDict, latticeType::cartesian);
     const scalar jitter =
         lattice == latticeType::jittered
-      ? initDict.getOrDefault<scalar>("jitter", 0.1)
+      ? keywords::getOrDefault<scalar>(initDict, "jitter", 0.1)
       : 0;
-    Random rnd(initDict.getOrDefault<label>("seed", 1));
+    Random rnd(keywords::getOrDefault<label>(initDict, "seed", 1));
 
     seeds s;
     HashSet<FixedList<label, 3>, FixedList<label, 3>::Hash<>> used;
@@ -157,13 +162,13 @@ int main(int argc, char *argv[])
         );
     };
 
-    const dictionary& regions = initDict.subDict("regions");
+    const dictionary& regions = keywords::subDict(initDict, "regions");
     for (const entry& e : regions)
     {
-        if (!e.isDict()) continue;
-        const dictionary& rd = e.dict();
-        const word type(rd.get<word>("type"));
-        const vector U(rd.getOrDefault<vector>("U", Zero));
+        // Each entry is a region (a value here is refused as one)
+        const dictionary& rd = keywords::subDict(regions, e.keyword());
+        const word type(keywords::get<word>(rd, "type"));
+        const vector U(keywords::getOrDefault<vector>(rd, "U", Zero));
         const label n0 = s.x.size();
 
         if (!regionTypes.found(type))
@@ -176,9 +181,9 @@ int main(int argc, char *argv[])
 
         if (type == "gaussian")
         {
-            const point c(rd.get<point>("centre"));
-            const scalar sigma = rd.get<scalar>("sigma");
-            const label n = rd.get<label>("n");
+            const point c(keywords::get<point>(rd, "centre"));
+            const scalar sigma = keywords::get<scalar>(rd, "sigma");
+            const label n = keywords::get<label>(rd, "n");
             if (sigma <= 0 || n < 1)
             {
                 FatalIOErrorInFunction(rd)
@@ -186,8 +191,8 @@ int main(int argc, char *argv[])
             }
             checkMemory(rd, e.keyword(), n);
             const scalar m =
-                rd.found("mass") ? rd.get<scalar>("mass")
-              : rd.get<scalar>("totalMass")/n;
+                keywords::found(rd, "mass") ? keywords::get<scalar>(rd, "mass")
+              : keywords::get<scalar>(rd, "totalMass")/n;
             for (label i = 0; i < n; ++i)
             {
                 s.x.append(project(c + sigma*rnd.GaussNormal<vector>()));
@@ -203,13 +208,13 @@ int main(int argc, char *argv[])
             autoPtr<targetSurface> surf;
             if (type == "box")
             {
-                rb = boundBox(rd.get<point>("min"), rd.get<point>("max"));
+                rb = boundBox(keywords::get<point>(rd, "min"), keywords::get<point>(rd, "max"));
                 inside = [rb](const point& p) { return rb.contains(p); };
             }
             else if (type == "sphere")
             {
-                const point c(rd.get<point>("centre"));
-                const scalar r = rd.get<scalar>("radius");
+                const point c(keywords::get<point>(rd, "centre"));
+                const scalar r = keywords::get<scalar>(rd, "radius");
                 rb = boundBox(c - r*vector::one, c + r*vector::one);
                 inside = [=](const point& p)
                 {
@@ -220,8 +225,8 @@ int main(int argc, char *argv[])
             }
             else if (type == "cylinder")
             {
-                const point p1(rd.get<point>("p1")), p2(rd.get<point>("p2"));
-                const scalar r = rd.get<scalar>("radius");
+                const point p1(keywords::get<point>(rd, "p1")), p2(keywords::get<point>(rd, "p2"));
+                const scalar r = keywords::get<scalar>(rd, "radius");
                 const vector ax = p2 - p1;
                 rb = boundBox(min(p1, p2) - r*vector::one, max(p1, p2) + r*vector::one);
                 inside = [=](const point& p)
@@ -234,7 +239,7 @@ int main(int argc, char *argv[])
             {
                 const fileName file
                 (
-                    runTime.constant()/"triSurface"/rd.get<fileName>("file")
+                    runTime.constant()/"triSurface"/keywords::get<fileName>(rd, "file")
                 );
                 // Closed and manifold, or a FatalIOError naming `file`
                 surf.reset(new targetSurface(file, rd, "file"));
@@ -245,7 +250,7 @@ int main(int argc, char *argv[])
 
             // A sparse region: every stride-th lattice point along each
             // axis, at the lattice mass (density rho0/stride^d)
-            const label stride = rd.getOrDefault<label>("stride", 1);
+            const label stride = keywords::getOrDefault<label>(rd, "stride", 1);
             if (stride < 1)
             {
                 FatalIOErrorInFunction(rd)
@@ -347,6 +352,7 @@ int main(int argc, char *argv[])
         p->origId() = i;
         cloud.addParticle(p);
     }
+    keywords::check(initDict);
     // Staged: a killed sphInit leaves the cloud as it was, or the new one
     safeTimeWrite::write(runTime, [&]{ cloud.write(); }, true);
 

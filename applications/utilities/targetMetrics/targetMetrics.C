@@ -37,6 +37,8 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "keywords.H"
+#include "inputScan.H"
 #include "passiveParticleCloud.H"
 #include "IOField.H"
 #include "targetSurface.H"
@@ -55,6 +57,7 @@ int main(int argc, char *argv[])
     instantList times = timeSelector::select0(runTime, args);
     #include "createMesh.H"
 
+    inputScan::file(runTime.path()/runTime.system()/"targetMetricsDict");
     const IOdictionary dict
     (
         IOobject
@@ -63,9 +66,9 @@ int main(int argc, char *argv[])
             IOobject::MUST_READ, IOobject::NO_WRITE
         )
     );
-    const word cloudName(dict.getOrDefault<word>("cloud", "sph"));
-    const scalar rho0 = dict.get<scalar>("rho0");
-    const List<dictionary> frameDicts(dict.lookup("frames"));
+    const word cloudName(keywords::getOrDefault<word>(dict, "cloud", "sph"));
+    const scalar rho0 = keywords::get<scalar>(dict, "rho0");
+    const List<dictionary> frameDicts(keywords::dictList(dict, "frames"));
     if (frameDicts.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -75,7 +78,7 @@ int main(int argc, char *argv[])
     PtrList<targetSurface> target(frameDicts.size());
     forAll(frameDicts, f)
     {
-        frameTime[f] = frameDicts[f].get<scalar>("time");
+        frameTime[f] = keywords::get<scalar>(frameDicts[f], "time");
         if (f && frameTime[f] <= frameTime[f - 1])
         {
             FatalIOErrorInFunction(dict)
@@ -90,11 +93,13 @@ int main(int argc, char *argv[])
             new targetSurface
             (
                 runTime.path()/runTime.constant()/"triSurface"
-               /frameDicts[f].get<fileName>("surface"),
+               /keywords::get<fileName>(frameDicts[f], "surface"),
                 frameDicts[f], "surface"
             )
         );
+        keywords::check(frameDicts[f]);
     }
+    keywords::check(dict);
 
     // The run's plane (2D: the empty direction is held at mid-plane)
     label emptyDir = -1;

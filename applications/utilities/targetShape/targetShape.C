@@ -30,6 +30,8 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "keywords.H"
+#include "inputScan.H"
 #include "Time.H"
 #include "IOdictionary.H"
 #include "clockTime.H"
@@ -45,6 +47,7 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
+    inputScan::file(runTime.path()/runTime.system()/"targetShapeDict");
     IOdictionary dict
     (
         IOobject
@@ -57,29 +60,32 @@ int main(int argc, char *argv[])
             false
         )
     );
-    const scalar size = args.getOrDefault<scalar>("size", dict.get<scalar>("size"));
+    const scalar size = args.getOrDefault<scalar>("size", keywords::get<scalar>(dict, "size"));
     if (size <= 0)
     {
         FatalIOErrorInFunction(dict)
             << "size must be > 0, not " << size << exit(FatalIOError);
     }
-    const dictionary& shapes = dict.subDict("shapes");
+    const dictionary& shapes = keywords::subDict(dict, "shapes");
     const fileName dir = runTime.path()/runTime.constant()/"triSurface";
 
     for (const entry& e : shapes)
     {
-        if (!e.isDict()) continue;
+        // Each entry is a shape: its model reads and checks it
+        keywords::mark(shapes, e.keyword());
+        const dictionary& shapeDict = keywords::subDict(shapes, e.keyword());
         clockTime clock;
         const fileName file = dir/(e.keyword() + ".stl");
-        targetShape::New(e.dict())->writeSTL(size, file);
+        targetShape::New(shapeDict)->writeSTL(size, file);
         // Read it back as a target: closed and manifold, or an error here
-        const targetSurface check(file, e.dict(), "type");
+        const targetSurface check(file, shapeDict, "type");
         Info<< "    " << e.keyword() << ": " << check.nTriangles()
             << " triangles, " << check.nComponents() << " piece(s), volume "
             << check.volume() << ", " << clock.timeIncrement() << " s -> "
             << file << endl;
     }
 
+    keywords::check(dict);
     Info<< "End" << endl;
     return 0;
 }

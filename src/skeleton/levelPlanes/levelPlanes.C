@@ -10,11 +10,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "levelPlanes.H"
+#include "keywords.H"
 #include "error.H"
 
 Foam::vector Foam::levelPlanes::readDirection(const dictionary& dict)
 {
-    const vector d = dict.getOrDefault<vector>("direction", vector(0, 0, 1));
+    const vector d = keywords::getOrDefault<vector>(dict, "direction", vector(0, 0, 1));
     if (mag(d) < SMALL)
     {
         FatalIOErrorInFunction(dict)
@@ -41,8 +42,8 @@ Foam::label Foam::levelPlanes::readLevels
 {
     const label K =
         defaultLevels > 0
-      ? dict.getOrDefault<label>("levels", defaultLevels)
-      : dict.get<label>("levels");
+      ? keywords::getOrDefault<label>(dict, "levels", defaultLevels)
+      : keywords::get<label>(dict, "levels");
     if (K < 1)
     {
         FatalIOErrorInFunction(dict)

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "skeleton.H"
+#include "keywords.H"
 #include "targetSurface.H"
 #include "levelPlanes.H"
 #include "mathematicalConstants.H"
@@ -176,7 +177,7 @@ bool Foam::skeleton::criticalOnly
     const word& defaultChoice
 )
 {
-    const word which = dict.getOrDefault<word>("nodes", defaultChoice);
+    const word which = keywords::getOrDefault<word>(dict, "nodes", defaultChoice);
     if (which != "critical" && which != "all")
     {
         FatalIOErrorInFunction(dict)

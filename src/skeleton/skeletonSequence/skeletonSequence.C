@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "skeletonSequence.H"
+#include "keywords.H"
 #include "skeletonModel.H"
 
 Foam::skeletonSequence::skeletonSequence
@@ -18,7 +19,7 @@ Foam::skeletonSequence::skeletonSequence
     const fileName& surfaceDir
 )
 {
-    const List<dictionary> frameDicts(dict.lookup("frames"));
+    const List<dictionary> frameDicts(keywords::dictList(dict, "frames"));
     if (frameDicts.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -29,7 +30,7 @@ Foam::skeletonSequence::skeletonSequence
     times_.setSize(frameDicts.size());
     forAll(frameDicts, i)
     {
-        times_[i] = frameDicts[i].get<scalar>("time");
+        times_[i] = keywords::get<scalar>(frameDicts[i], "time");
         if (i > 0 && times_[i] <= times_[i - 1])
         {
             FatalIOErrorInFunction(dict)
@@ -46,6 +47,11 @@ Foam::skeletonSequence::skeletonSequence
         frameDict.merge(frameDicts[i]);
         frameDict.name() = dict.name() + "/frames/" + Foam::name(i);
         frames_.set(i, new skeleton(skeletonModel::New(frameDict, surfaceDir)->extract()));
+        // The frame's model read the merged copy: its reads count in the
+        // frame and in the shared entries, and the frame is checked here
+        keywords::readThrough(frameDict, dict);
+        keywords::readThrough(frameDict, frameDicts[i]);
+        keywords::check(frameDicts[i]);
     }
 }
 

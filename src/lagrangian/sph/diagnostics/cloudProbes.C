@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cloudProbes.H"
+#include "keywords.H"
 #include "sphCloud.H"
 #include "sphKernel.H"
 #include "OSspecific.H"
@@ -19,12 +20,12 @@ Foam::cloudProbes::cloudProbes(const sphCloud& cloud)
 :
     cloud_(cloud)
 {
-    const dictionary* dictPtr = cloud.dict().findDict("probes");
+    const dictionary* dictPtr = keywords::findDict(cloud.dict(), "probes");
     if (!dictPtr) return;
     const dictionary& dict = *dictPtr;
 
-    points_ = dict.get<pointField>("probeLocations");
-    fields_ = dict.getOrDefault<wordList>("fields", wordList({"p"}));
+    points_ = keywords::get<pointField>(dict, "probeLocations");
+    fields_ = keywords::getOrDefault<wordList>(dict, "fields", wordList({"p"}));
     const wordList valid({"p", "rho", "U"});
     for (const word& f : fields_)
     {

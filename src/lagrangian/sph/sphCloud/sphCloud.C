@@ -10,6 +10,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "keywords.H"
+#include "readEnum.H"
 #include "wallSampler.H"
 
 namespace Foam
@@ -65,29 +67,27 @@ Foam::sphCloud::sphCloud
     procHalo_(mesh, [this](const point& p) { return findCell(p); }),
     pressureGradient_
     (
-        pressureGradientNames.getOrDefault
-        (
-            "pressureGradient", dict_, pressureGradientForm::monaghan
+        readEnum(pressureGradientNames, "pressureGradient", dict_, pressureGradientForm::monaghan
         )
     ),
     density_
     (
-        densityNames.getOrDefault("density", dict_, densityForm::summation)
+        readEnum(densityNames, "density", dict_, densityForm::summation)
     ),
     densityDiffusion_
     (
         densityDiffusionModel::New
         (
-            dict_.subOrEmptyDict("densityDiffusion"), dict_
+            keywords::optionalDict(dict_, "densityDiffusion"), dict_
         )
     ),
-    shifting_(shiftingModel::New(dict_.subOrEmptyDict("shifting"))),
+    shifting_(shiftingModel::New(keywords::optionalDict(dict_, "shifting"))),
     neighbourSkin_(0),
-    eulerianOutput_(dict_.getOrDefault<bool>("eulerianOutput", false)),
+    eulerianOutput_(keywords::getOrDefault<bool>(dict_, "eulerianOutput", false)),
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
-    writeWalls_(dict_.getOrDefault<bool>("writeWalls", true)),
+    writeWalls_(keywords::getOrDefault<bool>(dict_, "writeWalls", true)),
     nListBuilds_(0),
     controlSeconds_(0)
 {
@@ -102,11 +102,11 @@ Foam::sphCloud::sphCloud
     // wcsph's; an implicit solver sets its own
     defaultNeighbourSkin(0.1);
 
-    if (dict_.found("damping"))
+    if (keywords::found(dict_, "damping"))
     {
-        const dictionary& d = dict_.subDict("damping");
-        dampingEndTime_ = d.get<scalar>("endTime");
-        dampingTimeScale_ = d.get<scalar>("timeScale");
+        const dictionary& d = keywords::subDict(dict_, "damping");
+        dampingEndTime_ = keywords::get<scalar>(d, "endTime");
+        dampingTimeScale_ = keywords::get<scalar>(d, "timeScale");
         if (dampingTimeScale_ <= 0)
         {
             FatalIOErrorInFunction(d)
@@ -119,32 +119,30 @@ Foam::sphCloud::sphCloud
     setGeometry();
     readState();
 
-    kernel_ = sphKernel::New(dict_.subDict("kernel"), state_.nDim);
+    kernel_ = sphKernel::New(keywords::subDict(dict_, "kernel"), state_.nDim);
     W_.reset
     (
         new sphKernelTable
         (
             *kernel_,
-            sphKernelTable::symmetrisationNames.getOrDefault
-            (
-                "kernelSymmetrisation", dict_,
+            readEnum(sphKernelTable::symmetrisationNames, "kernelSymmetrisation", dict_,
                 sphKernelTable::symmetrisation::meanLength
             )
         )
     );
-    viscosity_ = viscosityModel::NewList(dict_.subOrEmptyDict("viscosity"));
+    viscosity_ = viscosityModel::NewList(keywords::optionalDict(dict_, "viscosity"));
     for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
-    boundary_ = boundaryModel::New(dict_.subDict("boundary"), wallMesh_());
+    boundary_ = boundaryModel::New(keywords::subDict(dict_, "boundary"), wallMesh_());
     boundary_->setPeriodic(halo_);
     if (boundary_->noSlip() && !viscous_.laminar())
     {
-        FatalIOErrorInFunction(dict_.subDict("boundary"))
+        FatalIOErrorInFunction(keywords::subDict(dict_, "boundary"))
             << "slip noSlip: the walls hold the fluid through the laminar"
             << " viscous term, and viscosity has no laminar model (add"
             << " viscosity { laminar { type laminar; nu 1e-6; } } or use"
             << " slip freeSlip)" << exit(FatalIOError);
     }
-    smoothingLength_ = smoothingLengthModel::New(dict_.subDict("smoothingLength"));
+    smoothingLength_ = smoothingLengthModel::New(keywords::subDict(dict_, "smoothingLength"));
     control_ = controlModel::New(dict_, mesh.time().globalPath()/mesh.time().constant()/"triSurface");
     if (control_->active() && halo_.active())
     {
@@ -168,14 +166,14 @@ Foam::sphCloud::sphCloud
      && (smoothingLength_->type() == "contour" || smoothingLength_->type() == "contourDensity")
     )
     {
-        FatalIOErrorInFunction(dict_.subDict("smoothingLength"))
+        FatalIOErrorInFunction(keywords::subDict(dict_, "smoothingLength"))
             << "type " << smoothingLength_->type() << " in a parallel run:"
             << " its contour sums look up the fluid particle nearest to each"
             << " skeleton node, which is not reduced across processors yet"
             << " (valid with -parallel: fixed, adaptiveDensity, gradH)"
             << exit(FatalIOError);
     }
-    const scalar restitution = dict_.getOrDefault<scalar>("wallRestitution", 0);
+    const scalar restitution = keywords::getOrDefault<scalar>(dict_, "wallRestitution", 0);
     if (!(restitution >= 0) || restitution > 1)
     {
         FatalIOErrorInFunction(dict_)
@@ -263,26 +261,26 @@ Foam::scalar Foam::sphCloud::restDensity(const dictionary& dict)
 {
     // One rest density for the fluid; an equation of state may repeat it
     // (today's cases give it only there) but not contradict it
-    const dictionary* eos = dict.findDict("equationOfState");
-    const bool inEos = eos && eos->found("rho0");
-    if (!dict.found("rho0") && !inEos)
+    const dictionary* eos = keywords::findDict(dict, "equationOfState");
+    const bool inEos = eos && keywords::found(*eos, "rho0");
+    if (!keywords::found(dict, "rho0") && !inEos)
     {
         FatalIOErrorInFunction(dict)
             << "rho0: the fluid's rest density [kg/m^3] is missing: give"
             << " `rho0 1000;` in " << dict.name() << exit(FatalIOError);
     }
     const scalar rho0 =
-        dict.found("rho0") ? dict.get<scalar>("rho0") : eos->get<scalar>("rho0");
+        keywords::found(dict, "rho0") ? keywords::get<scalar>(dict, "rho0") : keywords::get<scalar>(*eos, "rho0");
     if (!(rho0 > 0))
     {
         FatalIOErrorInFunction(dict)
             << "rho0 " << rho0 << ": the rest density must be positive"
             << exit(FatalIOError);
     }
-    if (inEos && eos->get<scalar>("rho0") != rho0)
+    if (inEos && keywords::get<scalar>(*eos, "rho0") != rho0)
     {
         FatalIOErrorInFunction(*eos)
-            << "rho0 " << eos->get<scalar>("rho0") << " in equationOfState"
+            << "rho0 " << keywords::get<scalar>(*eos, "rho0") << " in equationOfState"
             << " contradicts the fluid's rho0 " << rho0 << ": give it once"
             << exit(FatalIOError);
     }
@@ -375,7 +373,7 @@ void Foam::sphCloud::readState()
 
 void Foam::sphCloud::defaultNeighbourSkin(const scalar skin)
 {
-    neighbourSkin_ = dict_.getOrDefault<scalar>("neighbourSkin", skin);
+    neighbourSkin_ = keywords::getOrDefault<scalar>(dict_, "neighbourSkin", skin);
     if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
     {
         FatalIOErrorInFunction(dict_)

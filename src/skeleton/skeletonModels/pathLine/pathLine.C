@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pathLine.H"
+#include "keywords.H"
 #include "levelPlanes.H"
 #include "CatmullRomSpline.H"
 #include "addToRunTimeSelectionTable.H"
@@ -31,8 +32,8 @@ Foam::skeletonModels::pathLine::pathLine
 )
 :
     skeletonModel(dict, surfaceDir),
-    points_(dict.get<pointField>("points")),
-    spline_(dict.getOrDefault<bool>("spline", false)),
+    points_(keywords::get<pointField>(dict, "points")),
+    spline_(keywords::getOrDefault<bool>(dict, "spline", false)),
     K_(levelPlanes::readLevels(dict, max(points_.size(), label(2))))
 {
     if (points_.size() < 2)

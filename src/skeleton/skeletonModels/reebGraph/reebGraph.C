@@ -9,6 +9,7 @@ License
     to. It comes without any warranty; see LICENSE.
 \*---------------------------------------------------------------------------*/
 
+#include "readEnum.H"
 #include "reebGraph.H"
 #include "levelPlanes.H"
 #include "targetSurfaceCGAL.H"
@@ -185,7 +186,7 @@ Foam::skeletonModels::reebGraph::reebGraph
 )
 :
     skeletonModel(dict, surfaceDir),
-    placement_(placementNames.getOrDefault("nodePlacement", dict, placement::centroid))
+    placement_(readEnum(placementNames, "nodePlacement", dict, placement::centroid))
 {
     readSurface();
 }

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "skeletonModel.H"
+#include "keywords.H"
 #include <map>
 #include "targetSurface.H"
 #include "selectModel.H"
@@ -45,7 +46,7 @@ Foam::skeletonModel::skeletonModel
 void Foam::skeletonModel::readSurface(const label defaultLevels)
 {
     levelPlanes check(dict_, defaultLevels);
-    fileName name(dict_.get<fileName>("surface"));
+    fileName name(keywords::get<fileName>(dict_, "surface"));
     name.expand();
     const fileName file = name.isAbsolute() ? name : surfaceDir_/name;
     // Models on the same file share one surface while any of them lives

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "capsule.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -24,9 +25,9 @@ namespace targetShapes
 
 Foam::targetShapes::capsule::capsule(const dictionary& dict)
 :
-    p1_(dict.get<point>("p1")),
-    p2_(dict.get<point>("p2")),
-    radius_(dict.getCheck<scalar>("radius", [](scalar r) { return r > 0; }))
+    p1_(keywords::get<point>(dict, "p1")),
+    p2_(keywords::get<point>(dict, "p2")),
+    radius_(keywords::getCheck<scalar>(dict, "radius", [](scalar r) { return r > 0; }))
 {}
 
 

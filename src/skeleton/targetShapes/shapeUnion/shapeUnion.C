@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "shapeUnion.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -63,14 +64,18 @@ Foam::targetShapes::shapeUnion::group::bounds() const
 
 Foam::targetShapes::shapeUnion::shapeUnion(const dictionary& dict)
 {
-    const List<dictionary> shapeDicts(dict.lookup("shapes"));
+    const List<dictionary> shapeDicts(keywords::dictList(dict, "shapes"));
     if (shapeDicts.empty())
     {
         FatalIOErrorInFunction(dict)
             << "shapes: a union needs at least one shape" << exit(FatalIOError);
     }
     members_.setSize(shapeDicts.size());
-    forAll(shapeDicts, i) members_.set(i, targetShape::New(shapeDicts[i]));
+    forAll(shapeDicts, i)
+    {
+        members_.set(i, targetShape::New(shapeDicts[i]));
+        keywords::check(shapeDicts[i]);
+    }
 
     // Pieces: members connected through touching bounding spheres
     const label n = members_.size();

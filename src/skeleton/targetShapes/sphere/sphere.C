@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphere.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -24,8 +25,8 @@ namespace targetShapes
 
 Foam::targetShapes::sphere::sphere(const dictionary& dict)
 :
-    centre_(dict.get<point>("centre")),
-    radius_(dict.getCheck<scalar>("radius", [](scalar r) { return r > 0; }))
+    centre_(keywords::get<point>(dict, "centre")),
+    radius_(keywords::getCheck<scalar>(dict, "radius", [](scalar r) { return r > 0; }))
 {}
 
 

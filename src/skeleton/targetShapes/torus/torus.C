@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "torus.H"
+#include "keywords.H"
 #include "levelPlanes.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -25,10 +26,10 @@ namespace targetShapes
 
 Foam::targetShapes::torus::torus(const dictionary& dict)
 :
-    centre_(dict.get<point>("centre")),
-    axis_(normalised(dict.get<vector>("axis"))),
-    R_(dict.get<scalar>("R")),
-    r_(dict.get<scalar>("r"))
+    centre_(keywords::get<point>(dict, "centre")),
+    axis_(normalised(keywords::get<vector>(dict, "axis"))),
+    R_(keywords::get<scalar>(dict, "R")),
+    r_(keywords::get<scalar>(dict, "r"))
 {
     if (r_ <= 0 || R_ <= r_)
     {

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "akinci2012.H"
+#include "keywords.H"
 #include "wallSampler.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -30,7 +31,7 @@ Foam::boundaryModels::akinci2012::akinci2012
 )
 :
     boundaryParticleModel(dict, mesh),
-    psiFactor_(dict.getOrDefault<scalar>("psiFactor", 0))
+    psiFactor_(keywords::getOrDefault<scalar>(dict, "psiFactor", 0))
 {}
 
 

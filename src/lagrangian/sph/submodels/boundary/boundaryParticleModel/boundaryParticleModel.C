@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "boundaryParticleModel.H"
+#include "keywords.H"
 #include "readEnum.H"
 #include "wallSampler.H"
 #include "machineMemory.H"
@@ -32,7 +33,7 @@ Foam::boundaryParticleModel::boundaryParticleModel
     boundaryModel(dict, mesh),
     mesh_(mesh),
     dict_(dict),
-    spacing_(dict.getOrDefault<scalar>("spacing", 0)),
+    spacing_(keywords::getOrDefault<scalar>(dict, "spacing", 0)),
     slip_(readEnum(slipNames, "slip", dict, slipCondition::freeSlip))
 {
     if (spacing_ < 0)

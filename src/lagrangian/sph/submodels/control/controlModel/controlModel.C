@@ -10,6 +10,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "controlModel.H"
+#include "keywords.H"
+#include "readEnum.H"
 #include "selectModel.H"
 
 namespace Foam
@@ -41,23 +43,21 @@ Foam::controlModel::controlModel(const dictionary& dict, const fileName&)
     dict_(dict),
     interpretation_
     (
-        interpretationNames.getOrDefault
-        (
-            "interpretation", dict, interpretation::force
+        readEnum(interpretationNames, "interpretation", dict, interpretation::force
         )
     ),
-    attraction_(dict.getOrDefault<scalar>("attraction", 0)),
-    velocityGain_(dict.getOrDefault<scalar>("velocityGain", 0)),
-    strength_(dict.getOrDefault<scalar>("strength", 0)),
-    coverage_(dict.getOrDefault<bool>("coverage", true)),
-    coarse_(dict.getOrDefault<bool>("coarse", false)),
-    keepForces_(dict.getOrDefault<bool>("keepForces", false)),
+    attraction_(keywords::getOrDefault<scalar>(dict, "attraction", 0)),
+    velocityGain_(keywords::getOrDefault<scalar>(dict, "velocityGain", 0)),
+    strength_(keywords::getOrDefault<scalar>(dict, "strength", 0)),
+    coverage_(keywords::getOrDefault<bool>(dict, "coverage", true)),
+    coarse_(keywords::getOrDefault<bool>(dict, "coarse", false)),
+    keepForces_(keywords::getOrDefault<bool>(dict, "keepForces", false)),
     length_
     (
-        lengthTypeNames.getOrDefault("length", dict, lengthType::contourDensity)
+        readEnum(lengthTypeNames, "length", dict, lengthType::contourDensity)
     ),
-    epsilon_(dict.getOrDefault<scalar>("epsilon", -1)),
-    stretch_(dict.getOrDefault<scalar>("stretch", 2))
+    epsilon_(keywords::getOrDefault<scalar>(dict, "epsilon", -1)),
+    stretch_(keywords::getOrDefault<scalar>(dict, "stretch", 2))
 {
     if (attraction_ < 0 || velocityGain_ < 0 || strength_ < 0)
     {
@@ -65,13 +65,13 @@ Foam::controlModel::controlModel(const dictionary& dict, const fileName&)
             << "attraction, velocityGain and strength must be >= 0"
             << exit(FatalIOError);
     }
-    if (dict.found("h") && dict.get<scalar>("h") <= 0)
+    if (keywords::found(dict, "h") && keywords::get<scalar>(dict, "h") <= 0)
     {
         FatalIOErrorInFunction(dict)
             << "h (the control kernel length) must be positive"
             << exit(FatalIOError);
     }
-    if (dict.found("epsilon") && (epsilon_ < 0 || epsilon_ > 1))
+    if (keywords::found(dict, "epsilon") && (epsilon_ < 0 || epsilon_ > 1))
     {
         FatalIOErrorInFunction(dict)
             << "epsilon (the control lengths' density exponent) must be in"
@@ -96,7 +96,7 @@ Foam::autoPtr<Foam::controlModel> Foam::controlModel::New
     none.add("type", "none");
     return selectModel<controlModel>
     (
-        cloudDict.found("control") ? cloudDict.subDict("control") : none,
+        keywords::found(cloudDict, "control") ? keywords::subDict(cloudDict, "control") : none,
         "control",
         surfaceDir
     );

@@ -88,6 +88,7 @@ SourceFiles
 #define controlModel_H
 
 #include "dictionary.H"
+#include "keywords.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 #include "Enum.H"
@@ -134,7 +135,7 @@ protected:
     //- Control kernel length: `h`, or twice the fluid's mean h
     scalar defaultLength(const sphFluidState& s) const
     {
-        return dict_.getOrDefault<scalar>("h", 2*average(s.h));
+        return keywords::getOrDefault<scalar>(dict_, "h", 2*average(s.h));
     }
 
     //- Set origins from the fluid particles nearest to p, h the default

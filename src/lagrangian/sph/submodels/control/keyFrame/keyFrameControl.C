@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "keyFrameControl.H"
+#include "keywords.H"
 #include "minCostAssignment.H"
 #include "volumeParcels.H"
 #include "targetSurface.H"
@@ -34,14 +35,14 @@ Foam::controlModels::keyFrame::keyFrame
 )
 :
     controlModel(dict, surfaceDir),
-    frames_(dict.subDict("target"), surfaceDir),
-    edgeSpacing_(dict.getOrDefault<scalar>("edgeSpacing", 0)),
-    parcels_(dict.getOrDefault<label>("parcels", 0)),
-    pull_(dict.found("shape") ? new targetPull(dict.subDict("shape")) : nullptr)
+    frames_(keywords::subDict(dict, "target"), surfaceDir),
+    edgeSpacing_(keywords::getOrDefault<scalar>(dict, "edgeSpacing", 0)),
+    parcels_(keywords::getOrDefault<label>(dict, "parcels", 0)),
+    pull_(keywords::found(dict, "shape") ? new targetPull(keywords::subDict(dict, "shape")) : nullptr)
 {
     if (frames_.size() < 2)
     {
-        FatalIOErrorInFunction(dict.subDict("target"))
+        FatalIOErrorInFunction(keywords::subDict(dict, "target"))
             << "frames: key-frame control needs at least 2 frames, got "
             << frames_.size() << exit(FatalIOError);
     }

@@ -10,12 +10,13 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "targetPull.H"
+#include "keywords.H"
 #include "targetSurface.H"
 
 Foam::targetPull::targetPull(const dictionary& dict)
 :
-    attraction_(dict.get<scalar>("attraction")),
-    falloff_(dict.get<scalar>("falloff"))
+    attraction_(keywords::get<scalar>(dict, "attraction")),
+    falloff_(keywords::get<scalar>(dict, "falloff"))
 {
     if (!(attraction_ >= 0) || !(falloff_ > 0))
     {

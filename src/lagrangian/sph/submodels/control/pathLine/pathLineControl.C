@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pathLineControl.H"
+#include "keywords.H"
 #include "pathLine.H"
 #include "addToRunTimeSelectionTable.H"
 #include <algorithm>
@@ -34,13 +35,13 @@ Foam::controlModels::pathLine::pathLine
 )
 :
     controlModel(dict, surfaceDir),
-    nParticles_(dict.getOrDefault<label>("particles", 1)),
+    nParticles_(keywords::getOrDefault<label>(dict, "particles", 1)),
     hc_(0)
 {
     // The keyFrame options need a target's surface and skeleton
     for (const word key : {"shape", "edgeSpacing"})
     {
-        if (dict.found(key))
+        if (keywords::found(dict, key))
         {
             FatalIOErrorInFunction(dict)
                 << key << ": a keyFrame option (the shape term, control"
@@ -63,11 +64,11 @@ Foam::controlModels::pathLine::pathLine
             << exit(FatalIOError);
     }
 
-    const label nPoints = dict.get<pointField>("points").size();
+    const label nPoints = keywords::get<pointField>(dict, "points").size();
     const label stride = (curve_.size() - 1)/(nPoints - 1);
-    if (dict.found("times"))
+    if (keywords::found(dict, "times"))
     {
-        tKnot_ = dict.get<scalarField>("times");
+        tKnot_ = keywords::get<scalarField>(dict, "times");
         if (tKnot_.size() != nPoints)
         {
             FatalIOErrorInFunction(dict)
@@ -88,14 +89,14 @@ Foam::controlModels::pathLine::pathLine
     }
     else
     {
-        const scalar speed = dict.get<scalar>("speed");
+        const scalar speed = keywords::get<scalar>(dict, "speed");
         if (speed <= 0)
         {
             FatalIOErrorInFunction(dict)
                 << "speed must be positive (or give arrival times), not "
                 << speed << exit(FatalIOError);
         }
-        const scalar t0 = dict.getOrDefault<scalar>("startTime", 0);
+        const scalar t0 = keywords::getOrDefault<scalar>(dict, "startTime", 0);
         tKnot_ = scalarField(List<scalar>({t0, t0 + s_.last()/speed}));
         sKnot_ = scalarField(List<scalar>({0, s_.last()}));
     }

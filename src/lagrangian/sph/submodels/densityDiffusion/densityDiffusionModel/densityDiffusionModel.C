@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "densityDiffusionModel.H"
+#include "keywords.H"
 #include "selectModel.H"
 #include "tensor.H"
 
@@ -26,7 +27,7 @@ Foam::densityDiffusionModel::densityDiffusionModel
     const dictionary& eosDict
 )
 :
-    delta_(dict.getOrDefault<scalar>("delta", 0.1))
+    delta_(keywords::getOrDefault<scalar>(dict, "delta", 0.1))
 {
     if (delta_ <= 0 || delta_ > 1)
     {
@@ -47,12 +48,15 @@ Foam::autoPtr<Foam::densityDiffusionModel> Foam::densityDiffusionModel::New
     const dictionary& cloudDict
 )
 {
-    dictionary d(dict);
-    if (!d.found("type")) d.add("type", word("none"));
+    // Absent: none (a dictionary without a type is refused by the keyword
+    // check, which names the keywords left unread)
+    dictionary none;
+    none.add("type", word("none"));
+    const dictionary& d = keywords::found(dict, "type") ? dict : none;
     const dictionary& eosDict =
-        d.get<word>("type") == "none"
+        keywords::get<word>(d, "type") == "none"
       ? dictionary::null
-      : cloudDict.subDict("equationOfState");
+      : keywords::subDict(cloudDict, "equationOfState");
     return selectModel<densityDiffusionModel>(d, "densityDiffusion", eosDict);
 }
 

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "equationOfState.H"
+#include "keywords.H"
 #include "selectModel.H"
 
 namespace Foam
@@ -21,8 +22,8 @@ namespace Foam
 
 Foam::equationOfState::equationOfState(const dictionary& dict)
 :
-    rho0_(dict.get<scalar>("rho0")),
-    clampNegative_(dict.getOrDefault<bool>("clampNegativePressure", true))
+    rho0_(keywords::get<scalar>(dict, "rho0")),
+    clampNegative_(keywords::getOrDefault<bool>(dict, "clampNegativePressure", true))
 {
     if (rho0_ <= 0)
     {

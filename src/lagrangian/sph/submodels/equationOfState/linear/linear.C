@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "linear.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -32,7 +33,7 @@ Foam::equationsOfState::linear::linear(const dictionary& dict)
 Foam::scalar Foam::equationsOfState::linear::readK(const dictionary& dict)
 {
     const scalar k =
-        dict.found("k") ? dict.get<scalar>("k") : sqr(dict.get<scalar>("c0"));
+        keywords::found(dict, "k") ? keywords::get<scalar>(dict, "k") : sqr(keywords::get<scalar>(dict, "c0"));
     if (k <= 0)
     {
         FatalIOErrorInFunction(dict)

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "tait.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,8 +26,8 @@ namespace equationsOfState
 Foam::equationsOfState::tait::tait(const dictionary& dict)
 :
     equationOfState(dict),
-    c0_(dict.get<scalar>("c0")),
-    gamma_(dict.getOrDefault<scalar>("gamma", 7)),
+    c0_(keywords::get<scalar>(dict, "c0")),
+    gamma_(keywords::getOrDefault<scalar>(dict, "gamma", 7)),
     B_(rho0_*c0_*c0_/max(gamma_, scalar(1)))
 {
     // B's division is guarded above: the check below names the bad value

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "implicitSolver.H"
+#include "keywords.H"
 #include "readEnum.H"
 #include "sphCloud.H"
 
@@ -38,10 +39,10 @@ Foam::implicitSolver::implicitSolver
     name_(name),
     divergenceSolve_(divergenceSolve),
     limits_(dict),
-    tolerance_(dict.getOrDefault<scalar>("tolerance", 5e-4)),
-    divergenceTolerance_(dict.getOrDefault<scalar>("divergenceTolerance", 1e-3)),
-    divergenceDensity_(dict.getOrDefault<scalar>("divergenceDensity", 0.6)),
-    maxIterations_(dict.getOrDefault<label>("maxIterations", 100)),
+    tolerance_(keywords::getOrDefault<scalar>(dict, "tolerance", 5e-4)),
+    divergenceTolerance_(keywords::getOrDefault<scalar>(dict, "divergenceTolerance", 1e-3)),
+    divergenceDensity_(keywords::getOrDefault<scalar>(dict, "divergenceDensity", 0.6)),
+    maxIterations_(keywords::getOrDefault<label>(dict, "maxIterations", 100)),
     iteration_(readEnum(iterationNames, "iteration", dict, iterationForm::projected)),
     relaxation_
     (
@@ -106,7 +107,7 @@ Foam::implicitSolver::implicitSolver
     }
     if (cloud.smoothingLength().conservative())
     {
-        FatalIOErrorInFunction(cd.subDict("smoothingLength"))
+        FatalIOErrorInFunction(keywords::subDict(cd, "smoothingLength"))
             << "type " << cloud.smoothingLength().type()
             << ": pressureSolver " << name << " does not carry grad-h's Omega"
             << " terms into its diagonal (valid with " << name << ": fixed, adaptiveDensity,"
@@ -117,9 +118,9 @@ Foam::implicitSolver::implicitSolver
     // at skin 0.1, 744 at 0.35: dam break a/80, dfsph), so a skin only adds
     // pairs to every pass (skin 0: 14.4 s against 17.1 s there)
     cloud.defaultNeighbourSkin(0);
-    if (dict.found("c0"))
+    if (keywords::found(dict, "c0"))
     {
-        cloud.setSoundSpeed(dict.get<scalar>("c0"));
+        cloud.setSoundSpeed(keywords::get<scalar>(dict, "c0"));
     }
     else if (cloud.viscous().artificial())
     {

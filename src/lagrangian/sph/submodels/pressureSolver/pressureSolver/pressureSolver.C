@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pressureSolver.H"
+#include "keywords.H"
 #include "sphCloud.H"
 #include "selectModel.H"
 
@@ -29,7 +30,7 @@ Foam::autoPtr<Foam::pressureSolver> Foam::pressureSolver::New(sphCloud& cloud)
     (
         selectModel<pressureSolver>
         (
-            dict.found("pressureSolver") ? dict.subDict("pressureSolver") : wcsph,
+            keywords::found(dict, "pressureSolver") ? keywords::subDict(dict, "pressureSolver") : wcsph,
             "pressureSolver",
             cloud
         )

@@ -10,12 +10,13 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "stepLimits.H"
+#include "keywords.H"
 
 Foam::stepLimits::stepLimits(const dictionary& dict)
 :
-    CFL_(dict.getOrDefault<scalar>("CFL", 0.4)),
-    forceFactor_(dict.getOrDefault<scalar>("forceFactor", 0.25)),
-    viscousFactor_(dict.getOrDefault<scalar>("viscousFactor", 0.125))
+    CFL_(keywords::getOrDefault<scalar>(dict, "CFL", 0.4)),
+    forceFactor_(keywords::getOrDefault<scalar>(dict, "forceFactor", 0.25)),
+    viscousFactor_(keywords::getOrDefault<scalar>(dict, "viscousFactor", 0.125))
 {
     // Ranges: the stability study (README) ran CFL 0.2-6.4; the force and
     // viscous factors are 0.25 and 0.125 in Monaghan (1992, 2005)

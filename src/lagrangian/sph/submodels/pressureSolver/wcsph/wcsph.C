@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "wcsph.H"
+#include "keywords.H"
 #include "sphCloud.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -25,12 +26,16 @@ namespace pressureSolvers
 
 namespace
 {
-    // The equation of state's dictionary with the fluid's rest density
-    Foam::dictionary eosDict(const Foam::sphCloud& cloud)
+    // The equation of state, given the fluid's rest density
+    Foam::autoPtr<Foam::equationOfState> newEos(const Foam::sphCloud& cloud)
     {
-        Foam::dictionary d(cloud.dict().subDict("equationOfState"));
+        const Foam::dictionary& given =
+            Foam::keywords::subDict(cloud.dict(), "equationOfState");
+        Foam::dictionary d(given);
         d.set("rho0", cloud.rho0());
-        return d;
+        Foam::autoPtr<Foam::equationOfState> eos(Foam::equationOfState::New(d));
+        Foam::keywords::readThrough(d, given);
+        return eos;
     }
 }
 
@@ -38,8 +43,8 @@ namespace
 Foam::pressureSolvers::wcsph::wcsph(const dictionary& dict, sphCloud& cloud)
 :
     pressureSolver(dict, cloud),
-    eos_(equationOfState::New(eosDict(cloud))),
-    integrator_(sphIntegrator::New(cloud.dict().subDict("integrator")))
+    eos_(newEos(cloud)),
+    integrator_(sphIntegrator::New(keywords::subDict(cloud.dict(), "integrator")))
 {
     cloud.setSoundSpeed(eos_->c0());
 }

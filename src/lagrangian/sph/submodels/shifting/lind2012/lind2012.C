@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "lind2012.H"
+#include "keywords.H"
 #include "boundaryModel.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -26,11 +27,11 @@ namespace shiftingModels
 Foam::shiftingModels::lind2012::lind2012(const dictionary& dict)
 :
     shiftingModel(dict),
-    A_(dict.getOrDefault<scalar>("A", 2)),
-    R_(dict.getOrDefault<scalar>("R", 0.2)),
-    n_(dict.getOrDefault<label>("n", 4)),
-    surface_(dict.getOrDefault<scalar>("surface", 0.95)),
-    maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1))
+    A_(keywords::getOrDefault<scalar>(dict, "A", 2)),
+    R_(keywords::getOrDefault<scalar>(dict, "R", 0.2)),
+    n_(keywords::getOrDefault<label>(dict, "n", 4)),
+    surface_(keywords::getOrDefault<scalar>(dict, "surface", 0.95)),
+    maxShift_(keywords::getOrDefault<scalar>(dict, "maxShift", 0.1))
 {
     if (!(A_ > 0) || A_ > 10 || R_ < 0 || R_ > 1 || n_ < 1 || n_ > 8)
     {

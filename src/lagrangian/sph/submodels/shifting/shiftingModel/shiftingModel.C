@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "shiftingModel.H"
+#include "keywords.H"
 #include "selectModel.H"
 
 namespace Foam
@@ -24,7 +25,13 @@ Foam::autoPtr<Foam::shiftingModel> Foam::shiftingModel::New
     const dictionary& dict
 )
 {
-    dictionary d(dict);
-    if (!d.found("type")) d.add("type", word("none"));
-    return selectModel<shiftingModel>(d, "shifting");
+    // Absent: no shifting (a dictionary without a type is refused by the
+    // keyword check, which names the keywords left unread)
+    if (keywords::found(dict, "type"))
+    {
+        return selectModel<shiftingModel>(dict, "shifting");
+    }
+    dictionary none;
+    none.add("type", word("none"));
+    return selectModel<shiftingModel>(none, "shifting");
 }

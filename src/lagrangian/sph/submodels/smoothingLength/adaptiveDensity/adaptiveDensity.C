@@ -10,6 +10,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "adaptiveDensity.H"
+#include "keywords.H"
+#include "readEnum.H"
 #include "addToRunTimeSelectionTable.H"
 #include <algorithm>
 #include "SubField.H"
@@ -40,14 +42,14 @@ Foam::smoothingLengthModels::adaptiveDensity::adaptiveDensity
 )
 :
     smoothingLengthModel(dict),
-    h0_(dict.get<scalar>("h0")),
-    epsilon_(dict.getOrDefault<scalar>("epsilon", -1)),
-    mean_(meanTypeNames.getOrDefault("mean", dict, meanType::geometric)),
-    trim_(dict.getOrDefault<scalar>("trim", 0)),
-    hMin_(dict.getOrDefault<scalar>("hMin", 0.25*h0_)),
-    hMax_(dict.getOrDefault<scalar>("hMax", 4*h0_)),
-    interval_(dict.getOrDefault<label>("interval", 1)),
-    gate_(dict.getOrDefault<scalar>("gate", 0)),
+    h0_(keywords::get<scalar>(dict, "h0")),
+    epsilon_(keywords::getOrDefault<scalar>(dict, "epsilon", -1)),
+    mean_(readEnum(meanTypeNames, "mean", dict, meanType::geometric)),
+    trim_(keywords::getOrDefault<scalar>(dict, "trim", 0)),
+    hMin_(keywords::getOrDefault<scalar>(dict, "hMin", 0.25*h0_)),
+    hMax_(keywords::getOrDefault<scalar>(dict, "hMax", 4*h0_)),
+    interval_(keywords::getOrDefault<label>(dict, "interval", 1)),
+    gate_(keywords::getOrDefault<scalar>(dict, "gate", 0)),
     calls_(0)
 {
     auto fail = [&](const char* what)
@@ -55,7 +57,7 @@ Foam::smoothingLengthModels::adaptiveDensity::adaptiveDensity
         FatalIOErrorInFunction(dict) << what << exit(FatalIOError);
     };
     if (h0_ <= 0) fail("h0 must be positive");
-    if (dict.found("epsilon") && (epsilon_ < 0 || epsilon_ > 1))
+    if (keywords::found(dict, "epsilon") && (epsilon_ < 0 || epsilon_ > 1))
     {
         fail("epsilon must be in [0, 1] (default 1/d)");
     }

@@ -10,6 +10,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contourDensity.H"
+#include "keywords.H"
+#include "readEnum.H"
 #include "skeletonModel.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -32,25 +34,23 @@ Foam::smoothingLengthModels::contourDensity::contourDensity
 )
 :
     smoothingLengthModel(dict),
-    h0_(dict.getOrDefault<scalar>("h0", 0)),
-    epsilon_(densityWeight ? dict.getOrDefault<scalar>("epsilon", -1) : 0),
+    h0_(keywords::getOrDefault<scalar>(dict, "h0", 0)),
+    epsilon_(densityWeight ? keywords::getOrDefault<scalar>(dict, "epsilon", -1) : 0),
     mean_
     (
-        adaptiveDensity::meanTypeNames.getOrDefault
-        (
-            "mean", dict, adaptiveDensity::meanType::arithmetic
+        readEnum(adaptiveDensity::meanTypeNames, "mean", dict, adaptiveDensity::meanType::arithmetic
         )
     ),
-    hMin_(dict.get<scalar>("hMin")),
-    hMax_(dict.get<scalar>("hMax")),
-    interval_(dict.getOrDefault<label>("interval", 1)),
+    hMin_(keywords::get<scalar>(dict, "hMin")),
+    hMax_(keywords::get<scalar>(dict, "hMax")),
+    interval_(keywords::getOrDefault<label>(dict, "interval", 1)),
     calls_(0)
 {
     auto fail = [&](const char* what)
     {
         FatalIOErrorInFunction(dict) << what << exit(FatalIOError);
     };
-    if (densityWeight && dict.found("epsilon") && (epsilon_ < 0 || epsilon_ > 1))
+    if (densityWeight && keywords::found(dict, "epsilon") && (epsilon_ < 0 || epsilon_ > 1))
     {
         fail("epsilon must be in [0, 1] (default 1/d)");
     }
@@ -60,7 +60,7 @@ Foam::smoothingLengthModels::contourDensity::contourDensity
 
     const bool critical = skeleton::criticalOnly(dict, "critical");
 
-    if (!dict.found("skeleton"))
+    if (!keywords::found(dict, "skeleton"))
     {
         // The control model's particles and lengths come each step
         Info<< "    " << type() << ": kernels fitted at the control particles"
@@ -68,11 +68,11 @@ Foam::smoothingLengthModels::contourDensity::contourDensity
         return;
     }
     fileName dir =
-        dict.getOrDefault<fileName>("surfaceDir", "<constant>/triSurface");
+        keywords::getOrDefault<fileName>(dict, "surfaceDir", "<constant>/triSurface");
     dir.expand();
     skeleton_.reset
     (
-        new skeleton(skeletonModel::New(dict.subDict("skeleton"), dir)->extract())
+        new skeleton(skeletonModel::New(keywords::subDict(dict, "skeleton"), dir)->extract())
     );
     DynamicList<label> taken;
     for (const label c : skeleton_->selected(critical))

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fixed.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,9 +26,9 @@ namespace smoothingLengthModels
 Foam::smoothingLengthModels::fixed::fixed(const dictionary& dict)
 :
     smoothingLengthModel(dict),
-    h_(dict.getOrDefault<scalar>("h", 0))
+    h_(keywords::getOrDefault<scalar>(dict, "h", 0))
 {
-    if (dict.found("h") && !(h_ > 0))
+    if (keywords::found(dict, "h") && !(h_ > 0))
     {
         FatalIOErrorInFunction(dict)
             << "h must be positive (or absent: the seeded h), not " << h_

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "gradH.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -27,12 +28,12 @@ namespace smoothingLengthModels
 Foam::smoothingLengthModels::gradH::gradH(const dictionary& dict)
 :
     smoothingLengthModel(dict),
-    h0_(dict.get<scalar>("h0")),
-    eta_(dict.getOrDefault<scalar>("eta", 1.3)),
-    hMin_(dict.getOrDefault<scalar>("hMin", 0.25*h0_)),
-    hMax_(dict.getOrDefault<scalar>("hMax", 4*h0_)),
-    tolerance_(dict.getOrDefault<scalar>("tolerance", 1e-4)),
-    maxIterations_(dict.getOrDefault<label>("maxIterations", 10)),
+    h0_(keywords::get<scalar>(dict, "h0")),
+    eta_(keywords::getOrDefault<scalar>(dict, "eta", 1.3)),
+    hMin_(keywords::getOrDefault<scalar>(dict, "hMin", 0.25*h0_)),
+    hMax_(keywords::getOrDefault<scalar>(dict, "hMax", 4*h0_)),
+    tolerance_(keywords::getOrDefault<scalar>(dict, "tolerance", 1e-4)),
+    maxIterations_(keywords::getOrDefault<label>(dict, "maxIterations", 10)),
     passes_(0),
     calls_(0)
 {

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "artificial.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,8 +26,8 @@ namespace viscosityModels
 Foam::viscosityModels::artificial::artificial(const dictionary& dict)
 :
     viscosityModel(dict),
-    alpha_(dict.get<scalar>("alpha")),
-    beta_(dict.getOrDefault<scalar>("beta", 0))
+    alpha_(keywords::get<scalar>(dict, "alpha")),
+    beta_(keywords::getOrDefault<scalar>(dict, "beta", 0))
 {
     if (alpha_ < 0 || beta_ < 0)
     {

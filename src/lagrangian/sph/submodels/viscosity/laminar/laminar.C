@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "laminar.H"
+#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,7 +26,7 @@ namespace viscosityModels
 Foam::viscosityModels::laminar::laminar(const dictionary& dict)
 :
     viscosityModel(dict),
-    nu_(dict.get<scalar>("nu"))
+    nu_(keywords::get<scalar>(dict, "nu"))
 {
     if (nu_ < 0)
     {

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "viscosityModel.H"
+#include "keywords.H"
 #include "selectModel.H"
 
 namespace Foam
@@ -40,7 +41,7 @@ Foam::PtrList<Foam::viscosityModel> Foam::viscosityModel::NewList
         if (m->active()) models.append(m.ptr());
     };
 
-    if (viscosityDict.found("type"))
+    if (keywords::found(viscosityDict, "type"))
     {
         add(viscosityDict);
     }
@@ -48,6 +49,7 @@ Foam::PtrList<Foam::viscosityModel> Foam::viscosityModel::NewList
     {
         for (const entry& e : viscosityDict)
         {
+            keywords::mark(viscosityDict, e.keyword());
             if (!e.isDict())
             {
                 FatalIOErrorInFunction(viscosityDict)

@@ -1,0 +1,356 @@
+/*---------------------------------------------------------------------------*\
+    sphFoam: controllable SPH fluids for OpenFOAM
+    Copyright (C) 2026 The sphFoam authors
+-------------------------------------------------------------------------------
+License
+    This file is part of sphFoam, free software under the GNU General
+    Public License version 3 or (at your option) any later version, as
+    published by the Free Software Foundation, like the OpenFOAM it links
+    to. It comes without any warranty; see LICENSE.
+
+Namespace
+    Foam::keywords
+
+Description
+    Dictionary reads that remember what they asked for, so that a keyword
+    nobody read is an error and not a silently ignored setting.
+
+    Every model reads its dictionary through these functions (get,
+    getOrDefault, found, subDict, optionalDict, ...): each call records the
+    keyword as accepted in that dictionary, found or not, so a model
+    declares its keywords by reading them and no list is kept by hand.
+    Once a tool has built its models, check(dict) walks the dictionary:
+    an entry whose keyword no code looked up is a FatalIOError naming the
+    file, the line, the keyword, the nearest accepted one ("did you mean
+    slip?") and every accepted one. A family given as a word where a
+    dictionary belongs (`kernel wendlandC2;`) is a FatalIOError too.
+
+    Shared parameters are not the dictionary's own settings and are not
+    checked: entries read from an #include'd file, and entries used as
+    $variables in the file.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef keywords_H
+#define keywords_H
+
+#include "dictionary.H"
+#include "primitiveEntry.H"
+#include "error.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+
+#include <map>
+#include <set>
+#include <string>
+#include <regex>
+#include <fstream>
+#include <sstream>
+
+namespace Foam
+{
+namespace keywords
+{
+
+//- What was looked up in one dictionary
+struct usage
+{
+    std::set<std::string> read;
+    bool whole = false;
+};
+
+
+//- One registry for the process (an inline function's static is shared by
+//  every library that includes this header), by dictionary name: a copy a
+//  model keeps (or extends) has its original's name, so what the model
+//  reads through it counts in the original
+inline std::map<std::string, usage>& registry()
+{
+    static std::map<std::string, usage> r;
+    return r;
+}
+
+
+inline usage& usageOf(const dictionary& dict)
+{
+    return registry()[dict.name()];
+}
+
+
+//- Record keyword as accepted in dict
+inline void mark(const dictionary& dict, const word& key)
+{
+    usageOf(dict).read.insert(key);
+}
+
+
+//- Every entry of dict is taken as a whole (handed on to code that reads
+//  it by its own rules)
+inline void markWhole(const dictionary& dict)
+{
+    usageOf(dict).whole = true;
+}
+
+
+//- Record keyword as accepted, and a dictionary under it as read whole
+//  (an entry other code reads by its own rules: controlDict's functions)
+inline void markWhole(const dictionary& dict, const word& key)
+{
+    mark(dict, key);
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (e && e->isDict()) markWhole(e->dict());
+}
+
+
+//- What was read in a renamed copy (a merge of two dictionaries, say)
+//  counts as read in a dictionary it was made from
+inline void readThrough(const dictionary& copy, const dictionary& original)
+{
+    auto iter = registry().find(copy.name());
+    if (iter == registry().end()) return;
+    if (iter->second.whole) markWhole(original);
+    for (const std::string& key : iter->second.read)
+    {
+        mark(original, key);
+        const entry* c = copy.findEntry(key, keyType::LITERAL);
+        const entry* o = original.findEntry(key, keyType::LITERAL);
+        if (c && o && c->isDict() && o->isDict()) readThrough(c->dict(), o->dict());
+    }
+}
+
+
+inline bool found(const dictionary& dict, const word& key)
+{
+    mark(dict, key);
+    return dict.found(key, keyType::LITERAL);
+}
+
+
+template<class T>
+T get(const dictionary& dict, const word& key)
+{
+    mark(dict, key);
+    return dict.get<T>(key, keyType::LITERAL);
+}
+
+
+template<class T>
+T getOrDefault(const dictionary& dict, const word& key, const T& deflt)
+{
+    mark(dict, key);
+    return dict.getOrDefault<T>(key, deflt, keyType::LITERAL);
+}
+
+
+template<class T>
+bool readIfPresent(const dictionary& dict, const word& key, T& value)
+{
+    mark(dict, key);
+    return dict.readIfPresent<T>(key, value, keyType::LITERAL);
+}
+
+
+template<class T, class Predicate>
+T getCheck(const dictionary& dict, const word& key, const Predicate& pred)
+{
+    mark(dict, key);
+    return dict.getCheck<T>(key, pred, keyType::LITERAL);
+}
+
+
+//- The stream of an entry (a List<dictionary>, say)
+inline ITstream& lookup(const dictionary& dict, const word& key)
+{
+    mark(dict, key);
+    return dict.lookup(key, keyType::LITERAL);
+}
+
+
+//- A list of dictionaries (`frames ({...} {...});`), each named for its
+//  place (key[i]) so that each is checked on its own
+inline List<dictionary> dictList(const dictionary& dict, const word& key)
+{
+    List<dictionary> list(lookup(dict, key));
+    forAll(list, i)
+    {
+        list[i].name() = dict.name() + '.' + key + '[' + Foam::name(i) + ']';
+    }
+    return list;
+}
+
+
+//- The sub-dictionary key, or nullptr when absent; a value given where a
+//  dictionary belongs is a FatalIOError (`kernel wendlandC2;`)
+inline const dictionary* findDict(const dictionary& dict, const word& key)
+{
+    mark(dict, key);
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (!e) return nullptr;
+    if (!e->isDict())
+    {
+        FatalIOError
+        (
+            "keywords::findDict", __FILE__, __LINE__,
+            dict.name(), e->startLineNumber(), e->endLineNumber()
+        )   << key << " must be a dictionary, not a value: write it as"
+            << nl << "    " << key << " { type "
+            << (e->stream().size() ? e->stream()[0] : token())
+            << "; ... }" << nl << "in " << dict.name().c_str() << exit(FatalIOError);
+    }
+    return &e->dict();
+}
+
+
+//- The sub-dictionary key, which must be present
+inline const dictionary& subDict(const dictionary& dict, const word& key)
+{
+    const dictionary* d = findDict(dict, key);
+    if (!d)
+    {
+        FatalIOError
+        (
+            "keywords::subDict", __FILE__, __LINE__,
+            dict.name(), dict.startLineNumber(), dict.endLineNumber()
+        )   << "Entry '" << key << "' not found: give " << key
+            << " { type ...; } in " << dict.name() << exit(FatalIOError);
+    }
+    return *d;
+}
+
+
+//- The sub-dictionary key, or an empty one when absent
+inline const dictionary& optionalDict(const dictionary& dict, const word& key)
+{
+    const dictionary* d = findDict(dict, key);
+    return d ? *d : dictionary::null;
+}
+
+
+// * * * * * * * * * * * * * * * * The check * * * * * * * * * * * * * * * //
+
+//- Levenshtein distance, for "did you mean"
+inline label editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<label> prev(b.size() + 1), cur(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i)
+    {
+        cur[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j)
+        {
+            const label sub = prev[j - 1] + (a[i - 1] != b[j - 1]);
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+        }
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+
+
+//- The $variables a dictionary's file uses (its raw text, includes aside)
+inline std::set<std::string> variablesUsed(const fileName& file)
+{
+    std::set<std::string> vars;
+    std::ifstream is(file);
+    if (!is) return vars;
+    std::stringstream ss;
+    ss << is.rdbuf();
+    const std::string text = ss.str();
+    static const std::regex ref(R"(\$\{?:*([A-Za-z_][A-Za-z0-9_]*))");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), ref);
+         it != std::sregex_iterator(); ++it)
+    {
+        vars.insert((*it)[1].str());
+    }
+    return vars;
+}
+
+
+//- The file a dictionary name like /case/constant/sphProperties.kernel
+//  (or ...sphInitDict.regions[0]) belongs to: its longest prefix ending
+//  before a '.' that is a file
+inline fileName fileOf(const dictionary& dict)
+{
+    const std::string& name = dict.name();
+    for (size_t p = name.rfind('.'); p != std::string::npos && p > 0; p = name.rfind('.', p - 1))
+    {
+        if (isFile(name.substr(0, p))) return name.substr(0, p);
+    }
+    return name;
+}
+
+
+namespace detail
+{
+
+inline void check
+(
+    const dictionary& dict,
+    const std::set<std::string>& vars,
+    const fileName& file
+)
+{
+    auto iter = registry().find(dict.name());
+    const bool known = iter != registry().end();
+    if (known && iter->second.whole) return;
+    static const std::set<std::string> none;
+    const std::set<std::string>& read = known ? iter->second.read : none;
+
+    for (const entry& e : dict)
+    {
+        const word key(e.keyword());
+        if (key == "FoamFile") continue;
+        if (read.count(key))
+        {
+            if (e.isDict()) check(e.dict(), vars, file);
+            continue;
+        }
+        // Shared parameters: from an #include'd file, or used as $key
+        const fileName from(e.name());
+        if (vars.count(key) || (from.size() && from.compare(0, file.size(), file) != 0)) continue;
+
+        std::string nearest;
+        label best = labelMax;
+        for (const std::string& r : read)
+        {
+            const label d = editDistance(key, r);
+            if (d < best) { best = d; nearest = r; }
+        }
+        const label close = max(label(2), label(key.size()/3));
+        OSstream& msg = FatalIOError
+        (
+            "keywords::check", __FILE__, __LINE__,
+            dict.name(), e.startLineNumber(), e.endLineNumber()
+        );
+        msg << "unknown keyword '" << key.c_str() << "' in "
+            << dict.name().c_str();
+        if (best <= close) msg << ": did you mean " << nearest.c_str() << '?';
+        msg << nl << "    valid keywords here: (";
+        bool first = true;
+        for (const std::string& r : read)
+        {
+            msg << (first ? "" : " ") << r.c_str();
+            first = false;
+        }
+        msg << ")" << exit(FatalIOError);
+    }
+    // The records of this dictionary are spent: one read later under the
+    // same name starts afresh
+    if (known) registry().erase(iter);
+}
+
+} // End namespace detail
+
+
+//- Every entry of dict (and of the sub-dictionaries read) must have been
+//  looked up
+inline void check(const dictionary& dict)
+{
+    const fileName file(fileOf(dict));
+    detail::check(dict, variablesUsed(file), file);
+}
+
+} // End namespace keywords
+} // End namespace Foam
+
+#endif
