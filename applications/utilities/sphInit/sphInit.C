@@ -36,6 +36,7 @@ Usage
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "targetSurface.H"
+#include "surfaceCheck.H"
 #include "machineMemory.H"
 #include "safeTimeWrite.H"
 
@@ -238,6 +239,8 @@ int main(int argc, char *argv[])
                 );
                 // Closed and manifold, or a FatalIOError naming `file`
                 surf.reset(new targetSurface(file, rd, "file"));
+                // Not self-intersecting, shells apart and not nested
+                surfaceCheck::check(*surf, rd, "file", surfaceCheck::disjointShells);
                 rb = surf->bounds();
                 const targetSurface& S = *surf;
                 inside = [&S](const point& p) { return S.inside(p); };

@@ -12,6 +12,7 @@ License
 #include "skeletonModel.H"
 #include <map>
 #include "targetSurface.H"
+#include "surfaceCheck.H"
 #include "selectModel.H"
 
 namespace Foam
@@ -55,7 +56,11 @@ void Foam::skeletonModel::readSurface(const label defaultLevels)
     surface_ = cached.lock();
     if (!surface_)
     {
-        surface_ = std::make_shared<const targetSurface>(file, dict_, "surface");
+        auto read = std::make_shared<const targetSurface>(file, dict_, "surface");
+        // Not self-intersecting, shells apart and not nested (several
+        // disjoint pieces are fine: a skeleton per piece)
+        surfaceCheck::check(*read, dict_, "surface", surfaceCheck::disjointShells);
+        surface_ = read;
         cached = surface_;
     }
 }
