@@ -31,6 +31,7 @@ License
 #include "IStringStream.H"
 #include "clockTime.H"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <functional>
@@ -204,6 +205,21 @@ TEST_F(surfaceChecks, overlappingCubesAreRefused)
         const std::string why = problem("overlapping.off", allowed);
         EXPECT_HAS(why, "shells 0 and 1 intersect (triangles ");
         EXPECT_HAS(why, "join them into one closed surface");
+        // The point given lies on both cubes
+        std::istringstream at(why.substr(why.find("at point (") + 10));
+        double p[3];
+        at >> p[0] >> p[1] >> p[2];
+        for (const double lo : {0.0, 0.5})
+        {
+            double gap = 1;
+            for (int d = 0; d < 3; ++d)
+            {
+                EXPECT_GE(p[d], lo - 1e-12) << why;
+                EXPECT_LE(p[d], lo + 1 + 1e-12) << why;
+                gap = std::min(gap, std::min(p[d] - lo, lo + 1 - p[d]));
+            }
+            EXPECT_LT(gap, 1e-12) << "not on the cube at " << lo << ": " << why;
+        }
     }
 }
 

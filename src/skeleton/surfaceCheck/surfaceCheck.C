@@ -60,36 +60,39 @@ std::string str(const Point& p)
     return os.str();
 }
 
-//- A point where triangles a and b meet (a's centroid if the inexact
-//  construction finds none)
+//- A point where triangles a and b meet: the mean of where each one's
+//  edges cut the other (CGAL 5.5's triangle-triangle construction misses
+//  some crossings that its predicate finds); a's centroid if none
 Point meeting(const Mesh& m, const Face a, const Face b)
 {
     const Triangle A = triangle(m, a), B = triangle(m, b);
     const Point c = CGAL::centroid(A[0], A[1], A[2]);
     if (a == b) return c;
-    const auto x = CGAL::intersection(A, B);
-    if (!x) return c;
-    if (const Point* p = boost::get<Point>(&*x)) return *p;
-    if (const auto* s = boost::get<cgal::Kernel::Segment_3>(&*x))
+    double x = 0, y = 0, z = 0;
+    int n = 0;
+    auto add = [&](const Point& p) { x += p.x(); y += p.y(); z += p.z(); ++n; };
+    for (int k = 0; k < 2; ++k)
     {
-        return CGAL::midpoint(s->source(), s->target());
-    }
-    if (const Triangle* t = boost::get<Triangle>(&*x))
-    {
-        return CGAL::centroid((*t)[0], (*t)[1], (*t)[2]);
-    }
-    if (const auto* ps = boost::get<std::vector<Point>>(&*x))
-    {
-        if (!ps->empty())
+        const Triangle& S = k ? B : A;
+        const Triangle& T = k ? A : B;
+        for (int e = 0; e < 3; ++e)
         {
-            double x = 0, y = 0, z = 0;
-            for (const Point& q : *ps) { x += q.x(); y += q.y(); z += q.z(); }
-            const double n = ps->size();
-            return Point(x/n, y/n, z/n);
+            const auto cut =
+                CGAL::intersection(cgal::Kernel::Segment_3(S[e], S[(e + 1) % 3]), T);
+            if (!cut) continue;
+            if (const Point* p = boost::get<Point>(&*cut))
+            {
+                add(*p);
+            }
+            else if (const auto* q = boost::get<cgal::Kernel::Segment_3>(&*cut))
+            {
+                add(CGAL::midpoint(q->source(), q->target()));
+            }
         }
     }
-    return c;
+    return n ? Point(x/n, y/n, z/n) : c;
 }
+
 
 //- Shell (edge-connected piece) of every face, numbered in face order
 std::vector<std::size_t> shellsOf(const Mesh& m, std::size_t& nShells)
