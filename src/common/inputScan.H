@@ -200,7 +200,8 @@ struct scanner
             }
             else if (!(t.isPunctuation() && t.pToken() == token::END_STATEMENT))
             {
-                number(key);
+                // The value's first token is the value's (a list's '(')
+                is.putBack(t);
                 value(key);
             }
         }

@@ -256,13 +256,39 @@ inline std::set<std::string> variablesUsed(const fileName& file)
     std::stringstream ss;
     ss << is.rdbuf();
     const std::string text = ss.str();
-    static const std::regex ref(R"(\$\{?:*([A-Za-z_][A-Za-z0-9_]*))");
+    static const std::regex ref(R"re(\$\{?:*([A-Za-z_][A-Za-z0-9_]*))re");
     for (auto it = std::sregex_iterator(text.begin(), text.end(), ref);
          it != std::sregex_iterator(); ++it)
     {
         vars.insert((*it)[1].str());
     }
     return vars;
+}
+
+
+//- The keywords of the files a dictionary file #include's (shared
+//  parameters, not the dictionary's own settings)
+inline std::set<std::string> includedKeys(const fileName& file)
+{
+    std::set<std::string> keys;
+    std::ifstream is(file);
+    if (!is) return keys;
+    std::stringstream ss;
+    ss << is.rdbuf();
+    const std::string text = ss.str();
+    static const std::regex inc(R"re(#(s?include|includeIfPresent)\s+"([^"]+)")re");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), inc);
+         it != std::sregex_iterator(); ++it)
+    {
+        fileName f((*it)[2].str());
+        f.expand();
+        if (!f.isAbsolute()) f = file.path()/f;
+        if (!isFile(f)) continue;
+        IFstream fs(f);
+        const dictionary d(fs);
+        for (const word& key : d.toc()) keys.insert(key);
+    }
+    return keys;
 }
 
 
@@ -305,9 +331,8 @@ inline void check
             if (e.isDict()) check(e.dict(), vars, file);
             continue;
         }
-        // Shared parameters: from an #include'd file, or used as $key
-        const fileName from(e.name());
-        if (vars.count(key) || (from.size() && from.compare(0, file.size(), file) != 0)) continue;
+        // Shared parameters: used as $key, or from an #include'd file
+        if (vars.count(key)) continue;
 
         std::string nearest;
         label best = labelMax;
@@ -347,7 +372,10 @@ inline void check
 inline void check(const dictionary& dict)
 {
     const fileName file(fileOf(dict));
-    detail::check(dict, variablesUsed(file), file);
+    std::set<std::string> shared(variablesUsed(file));
+    const std::set<std::string> included(includedKeys(file));
+    shared.insert(included.begin(), included.end());
+    detail::check(dict, shared, file);
 }
 
 } // End namespace keywords

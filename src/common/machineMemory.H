@@ -25,6 +25,8 @@ Description
 #include "dictionary.H"
 #include "error.H"
 #include <fstream>
+#include <algorithm>
+#include <sys/resource.h>
 #include <string>
 
 namespace Foam
@@ -34,8 +36,27 @@ class machineMemory
 {
 public:
 
-    //- Bytes available (0 if unknown: no check)
+    //- What sphFoam holds per particle, fluid or boundary (measured in 3D:
+    //  845 MB for 343k particles); sphInit refuses what sphFoam could not
+    //  run
+    static constexpr double bytesPerParticle = 2500;
+
+    //- Bytes available (0 if unknown: no check): MemAvailable, or less
+    //  when the process's address space is limited (ulimit -v)
     static double available()
+    {
+        double limit = 0;
+        rlimit rl;
+        if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+        {
+            limit = rl.rlim_cur;
+        }
+        const double mem = memAvailable();
+        if (limit > 0) return mem > 0 ? std::min(mem, limit) : limit;
+        return mem;
+    }
+
+    static double memAvailable()
     {
         std::ifstream is("/proc/meminfo");
         std::string key;

@@ -81,3 +81,4 @@ for
     keywords::markWhole(controlDict, key);
 }
 keywords::check(controlDict);
+probes.open();

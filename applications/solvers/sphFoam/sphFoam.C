@@ -60,6 +60,7 @@ int main(int argc, char *argv[])
     // Duplicates and numbers beyond any range refused before the Time
     // parses the file (1e999 would raise SIGFPE there)
     inputScan::file(args.rootPath()/args.globalCaseName()/"system"/"controlDict");
+    #include "checkControlDict.H"
 
     // A write killed half-way is discarded; older cases' incomplete latest
     // times are moved aside before the Time picks its start

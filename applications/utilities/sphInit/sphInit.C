@@ -135,9 +135,23 @@ int main(int argc, char *argv[])
     const latticeType lattice =
         readEnum(latticeNames, "lattice", initDict, latticeType::cartesian);
     const scalar jitter =
-        lattice == latticeType::jittered
-      ? keywords::getOrDefault<scalar>(initDict, "jitter", 0.1)
-      : 0;
+        keywords::getOrDefault<scalar>
+        (
+            initDict, "jitter", lattice == latticeType::jittered ? 0.1 : 0
+        );
+    if (lattice != latticeType::jittered && jitter != 0)
+    {
+        FatalIOErrorInFunction(initDict)
+            << "jitter " << jitter << " applies to lattice jittered (the"
+            << " lattice here is cartesian)" << exit(FatalIOError);
+    }
+    if (!(jitter >= 0 && jitter <= 0.5))
+    {
+        FatalIOErrorInFunction(initDict)
+            << "jitter " << jitter << " is out of range [0, 0.5]: the largest"
+            << " displacement from a lattice point, in spacings dx (default"
+            << " 0.1; above 0.5 neighbours could swap)" << exit(FatalIOError);
+    }
     Random rnd(keywords::getOrDefault<label>(initDict, "seed", 1));
 
     seeds s;
@@ -149,15 +163,15 @@ int main(int argc, char *argv[])
         return p;
     };
 
-    // Seeds, the lattice-point set and the cloud's particle: about 400
-    // bytes a particle; estimated per region before it is filled
+    // What sphFoam will hold per particle (seeding itself needs less),
+    // estimated per region before it is filled
     double estimate = 0;
     auto checkMemory = [&](const dictionary& rd, const word& region, const double n)
     {
         estimate += n;
         machineMemory::check
         (
-            rd, estimate, 400, "particles",
+            rd, estimate, machineMemory::bytesPerParticle, "particles",
             "region " + region + " at dx " + std::to_string(dx)
           + " (with the regions before it): check dx in sphInitDict"
         );
@@ -194,6 +208,14 @@ int main(int argc, char *argv[])
             const scalar m =
                 keywords::found(rd, "mass") ? keywords::get<scalar>(rd, "mass")
               : keywords::get<scalar>(rd, "totalMass")/n;
+            if (!(m > 0))
+            {
+                FatalIOErrorInFunction(rd)
+                    << (keywords::found(rd, "mass") ? "mass " : "totalMass ")
+                    << (keywords::found(rd, "mass") ? m : m*n)
+                    << " must be positive (kg: each particle's, or the"
+                    << " region's)" << exit(FatalIOError);
+            }
             for (label i = 0; i < n; ++i)
             {
                 s.x.append(project(c + sigma*rnd.GaussNormal<vector>()));
@@ -210,12 +232,27 @@ int main(int argc, char *argv[])
             if (type == "box")
             {
                 rb = boundBox(keywords::get<point>(rd, "min"), keywords::get<point>(rd, "max"));
+                for (direction d = 0; d < 3; ++d)
+                {
+                    if (label(d) != emptyDir && !(rb.min()[d] < rb.max()[d]))
+                    {
+                        FatalIOErrorInFunction(rd)
+                            << "min " << rb.min() << " must lie below max "
+                            << rb.max() << " in every direction of the run"
+                            << exit(FatalIOError);
+                    }
+                }
                 inside = [rb](const point& p) { return rb.contains(p); };
             }
             else if (type == "sphere")
             {
                 const point c(keywords::get<point>(rd, "centre"));
                 const scalar r = keywords::get<scalar>(rd, "radius");
+                if (!(r > 0))
+                {
+                    FatalIOErrorInFunction(rd)
+                        << "radius " << r << " must be positive" << exit(FatalIOError);
+                }
                 rb = boundBox(c - r*vector::one, c + r*vector::one);
                 inside = [=](const point& p)
                 {
@@ -229,6 +266,13 @@ int main(int argc, char *argv[])
                 const point p1(keywords::get<point>(rd, "p1")), p2(keywords::get<point>(rd, "p2"));
                 const scalar r = keywords::get<scalar>(rd, "radius");
                 const vector ax = p2 - p1;
+                if (!(r > 0) || !(mag(ax) > 0))
+                {
+                    FatalIOErrorInFunction(rd)
+                        << "a cylinder needs radius > 0 and p1 != p2 (its axis),"
+                        << " not radius " << r << ", p1 " << p1 << ", p2 " << p2
+                        << exit(FatalIOError);
+                }
                 rb = boundBox(min(p1, p2) - r*vector::one, max(p1, p2) + r*vector::one);
                 inside = [=](const point& p)
                 {

@@ -68,6 +68,12 @@ int main(int argc, char *argv[])
     );
     const word cloudName(keywords::getOrDefault<word>(dict, "cloud", "sph"));
     const scalar rho0 = keywords::get<scalar>(dict, "rho0");
+    if (!(rho0 > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "rho0 " << rho0 << " must be positive (the fluid's rest density,"
+            << " kg/m^3)" << exit(FatalIOError);
+    }
     const List<dictionary> frameDicts(keywords::dictList(dict, "frames"));
     if (frameDicts.empty())
     {

@@ -37,6 +37,7 @@ Usage
 #include "clockTime.H"
 #include "targetShape.H"
 #include "targetSurface.H"
+#include "mathematicalConstants.H"
 
 using namespace Foam;
 
@@ -69,23 +70,46 @@ int main(int argc, char *argv[])
     const dictionary& shapes = keywords::subDict(dict, "shapes");
     const fileName dir = runTime.path()/runTime.constant()/"triSurface";
 
+    // Every shape made and checked, and every keyword known, before any
+    // file is written
+    PtrList<targetShape> made;
+    wordList names;
     for (const entry& e : shapes)
     {
         // Each entry is a shape: its model reads and checks it
         keywords::mark(shapes, e.keyword());
         const dictionary& shapeDict = keywords::subDict(shapes, e.keyword());
+        made.append(targetShape::New(shapeDict));
+        names.append(e.keyword());
+        // About 4 pi R^2/(0.43 size^2) triangles on the bounding sphere: a
+        // typo in size would mesh for hours
+        const scalar R = made.last().bounds().second, maxTriangles = 5e6;
+        const scalar nTriangles = 4*constant::mathematical::pi*sqr(R/size)/0.43;
+        if (nTriangles > maxTriangles)
+        {
+            FatalIOErrorInFunction(dict)
+                << "size " << size << ": shape " << e.keyword() << " (bounding"
+                << " radius " << R << ") would take about " << nTriangles
+                << " triangles, above " << maxTriangles << ": give size >= "
+                << R*Foam::sqrt(4*constant::mathematical::pi/(0.43*maxTriangles))
+                << exit(FatalIOError);
+        }
+    }
+    keywords::check(dict);
+
+    forAll(made, k)
+    {
         clockTime clock;
-        const fileName file = dir/(e.keyword() + ".stl");
-        targetShape::New(shapeDict)->writeSTL(size, file);
+        const fileName file = dir/(names[k] + ".stl");
+        made[k].writeSTL(size, file);
         // Read it back as a target: closed and manifold, or an error here
-        const targetSurface check(file, shapeDict, "type");
-        Info<< "    " << e.keyword() << ": " << check.nTriangles()
+        const targetSurface check(file, shapes.subDict(names[k]), "type");
+        Info<< "    " << names[k] << ": " << check.nTriangles()
             << " triangles, " << check.nComponents() << " piece(s), volume "
             << check.volume() << ", " << clock.timeIncrement() << " s -> "
             << file << endl;
     }
 
-    keywords::check(dict);
     Info<< "End" << endl;
     return 0;
 }

@@ -44,10 +44,13 @@ Foam::label Foam::levelPlanes::readLevels
         defaultLevels > 0
       ? keywords::getOrDefault<label>(dict, "levels", defaultLevels)
       : keywords::get<label>(dict, "levels");
-    if (K < 1)
+    // Each level slices the whole surface: levels x triangles of work, so a
+    // typo of a few zeros runs for hours
+    if (K < 1 || K > 10000)
     {
         FatalIOErrorInFunction(dict)
-            << "levels " << K << ": the number of levels K must be >= 1"
+            << "levels " << K << " is out of range [1, 10000]: the number of"
+            << " level planes K (each slices the whole surface)"
             << exit(FatalIOError);
     }
     return K;

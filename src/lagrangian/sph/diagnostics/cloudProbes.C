@@ -47,9 +47,14 @@ Foam::cloudProbes::cloudProbes(const sphCloud& cloud)
         }
     }
 
+}
+
+
+void Foam::cloudProbes::open()
+{
     // Parallel: every processor sums, the master writes
-    if (!Pstream::master()) return;
-    const Time& time = cloud.mesh().time();
+    if (!Pstream::master() || points_.empty()) return;
+    const Time& time = cloud_.mesh().time();
     const fileName dir = time.globalPath()/"postProcessing"/"probes"/time.timeName();
     mkDir(dir);
     for (const word& f : fields_)

@@ -82,6 +82,10 @@ public:
 
     //- Write one line per field at the current time
     void sample();
+
+    //- Open the output files (once the inputs are all checked: a run
+    //  refused for bad input leaves the case as it was)
+    void open();
 };
 
 } // End namespace Foam

@@ -13,6 +13,7 @@ License
 #include "keywords.H"
 #include "readEnum.H"
 #include "wallSampler.H"
+#include "machineMemory.H"
 
 namespace Foam
 {
@@ -214,6 +215,14 @@ Foam::sphCloud::sphCloud
         );
     checkLengths(dx);
     boundary_->initialise(state_, *W_, dx, rho0_);
+    // The fluid and the boundary particles as the passes hold them, before
+    // the first neighbour lists are built
+    machineMemory::check
+    (
+        dict_, double(state_.size()) + nBoundary(), machineMemory::bytesPerParticle,
+        "fluid and boundary particles",
+        "run it on a machine with more memory, in parallel, or coarser"
+    );
 
     if (control_->active())
     {

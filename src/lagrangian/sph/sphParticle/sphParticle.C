@@ -27,6 +27,21 @@ Foam::sphParticle::sphParticle
 :
     particle(mesh, is, readFields, newFormat)
 {
+    // A cell or face past the mesh would be followed into memory that is
+    // not the mesh's
+    if
+    (
+        cell() < 0 || cell() >= mesh.nCells()
+     || tetFace() < 0 || tetFace() >= mesh.nFaces()
+    )
+    {
+        FatalIOErrorInFunction(is)
+            << "a particle in cell " << cell() << ", face " << tetFace()
+            << ": the mesh has " << mesh.nCells() << " cells and "
+            << mesh.nFaces() << " faces. The cloud's coordinates at this time"
+            << " are damaged: start from another written time"
+            << exit(FatalIOError);
+    }
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)

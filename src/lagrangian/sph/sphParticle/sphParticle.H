@@ -28,6 +28,9 @@ SourceFiles
 #define sphParticle_H
 
 #include "particle.H"
+#include "IOField.H"
+#include "HashSet.H"
+#include "labelPair.H"
 #include "IOstream.H"
 #include "autoPtr.H"
 
@@ -136,6 +139,11 @@ public:
 
         //- The files of this particle's own fields (beside particle's
         //  coordinates, positions, origId and origProcId)
+        //- A field with as many values as the cloud has particles, or a
+        //  FatalError naming its file
+        template<class Type>
+        static void checkSize(const IOField<Type>& f, const label n, const word& cloudName);
+
         static inline wordList fieldNames();
 
         friend Ostream& operator<<(Ostream&, const sphParticle&);

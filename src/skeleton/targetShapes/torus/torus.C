@@ -31,6 +31,12 @@ Foam::targetShapes::torus::torus(const dictionary& dict)
     R_(keywords::get<scalar>(dict, "R")),
     r_(keywords::get<scalar>(dict, "r"))
 {
+    if (!(mag(keywords::get<vector>(dict, "axis")) > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << keywords::get<vector>(dict, "axis") << " has no"
+            << " direction: give the torus's axis, e.g. (0 0 1)" << exit(FatalIOError);
+    }
     if (r_ <= 0 || R_ <= r_)
     {
         FatalIOErrorInFunction(dict)

@@ -46,10 +46,12 @@ Foam::controlModels::keyFrame::keyFrame
             << "frames: key-frame control needs at least 2 frames, got "
             << frames_.size() << exit(FatalIOError);
     }
-    if (!(edgeSpacing_ >= 0))
+    // Below a tenth of a kernel radius the edge particles only multiply
+    // the cost (1e-9 would place billions)
+    if (!(edgeSpacing_ == 0 || (edgeSpacing_ >= 0.1 && edgeSpacing_ <= 100)))
     {
         FatalIOErrorInFunction(dict)
-            << "edgeSpacing " << edgeSpacing_ << " must be >= 0 (kernel radii"
+            << "edgeSpacing " << edgeSpacing_ << " must be 0 or in [0.1, 100] (kernel radii"
             << " between control particles along the skeleton's edges;"
             << " 0: nodes only)" << exit(FatalIOError);
     }
@@ -214,6 +216,13 @@ void Foam::controlModels::keyFrame::initialise
     forAll(nodeH_, f)
     {
         const skeleton& sk = frames_.frame(f);
+        if (parcels_ > s.size())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "parcels " << parcels_ << " is out of range [0, " << s.size()
+                << "]: a parcel holds at least one of the " << s.size()
+                << " fluid particles" << exit(FatalIOError);
+        }
         if (parcels_ > 0)
         {
             volumeParcels

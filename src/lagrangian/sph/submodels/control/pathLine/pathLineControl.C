@@ -161,7 +161,14 @@ void Foam::controlModels::pathLine::initialise
         labelList order(s.size());
         scalarField d2(magSqr(s.x - p0));
         std::iota(order.begin(), order.end(), 0);
-        const label n = min(nParticles_, s.size());
+        if (nParticles_ > s.size())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "particles " << nParticles_ << " is out of range [1, "
+                << s.size() << "]: the control particles are fluid particles"
+                << " nearest the path's start" << exit(FatalIOError);
+        }
+        const label n = nParticles_;
         std::partial_sort
         (
             order.begin(), order.begin() + n, order.end(),

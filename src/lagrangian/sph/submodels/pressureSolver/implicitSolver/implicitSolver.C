@@ -64,13 +64,17 @@ Foam::implicitSolver::implicitSolver
     pDensity_(nullptr),
     pDivergence_(nullptr)
 {
-    if (!(tolerance_ > 0) || !(divergenceTolerance_ > 0) || maxIterations_ < 2)
+    if
+    (
+        !(tolerance_ > 0) || !(divergenceTolerance_ > 0) || maxIterations_ < 2
+     || tolerance_ > 0.1 || divergenceTolerance_ > 0.1 || maxIterations_ > 100000
+    )
     {
         FatalIOErrorInFunction(dict)
             << "tolerance " << tolerance_ << " and divergenceTolerance "
-            << divergenceTolerance_ << " must be positive (defaults 5e-4,"
+            << divergenceTolerance_ << " must be in (0, 0.1] (defaults 5e-4,"
             << " 1e-3: mean compression, mean dt Drho/Dt over rho0) and"
-            << " maxIterations " << maxIterations_ << " at least 2"
+            << " maxIterations " << maxIterations_ << " in [2, 100000]"
             << " (default 100)" << exit(FatalIOError);
     }
     if (!(relaxation_ > 0 && relaxation_ <= 1))
@@ -118,6 +122,18 @@ Foam::implicitSolver::implicitSolver
     // at skin 0.1, 744 at 0.35: dam break a/80, dfsph), so a skin only adds
     // pairs to every pass (skin 0: 14.4 s against 17.1 s there)
     cloud.defaultNeighbourSkin(0);
+    // WCSPH's blocks: the rest density is all an implicit solver takes from
+    // the equation of state, and it steps itself. Said, so that c0 there is
+    // not mistaken for this solver's
+    for (const word key : {"equationOfState", "integrator"})
+    {
+        if (keywords::findDict(cd, key))
+        {
+            keywords::markWhole(cd, key);
+            Info<< "    pressureSolver " << name << ": " << key << " is WCSPH's;"
+                << " only its rho0 is used here" << endl;
+        }
+    }
     if (keywords::found(dict, "c0"))
     {
         cloud.setSoundSpeed(keywords::get<scalar>(dict, "c0"));
