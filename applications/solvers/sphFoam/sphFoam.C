@@ -21,9 +21,13 @@ Description
     at or below the controlDict's minDeltaT (default 0), or not a number,
     stops the run with a FatalIOError: nothing unstable is written.
 
-    Writes are crash-safe (safeTimeWrite: a time directory is complete or
-    absent); startFrom latestTime skips incomplete latest times left by
-    older runs (timeCompleteness). Warns once when the run leaves its
+    Writes are crash-safe and checked (safeTimeWrite: a time directory is
+    complete or absent; a failed write, a full disk, stops the run with
+    the last complete time intact); startFrom latestTime continues from
+    the latest time complete on every processor, moving later ones aside
+    once the inputs are checked (incompleteLatestTimes). One run per case
+    (caseLock: <case>/.sphFoam.lock). SIGTERM or SIGINT writes the current
+    step's time and ends with status 0 (stopSignal). Warns once when the run leaves its
     solver's regime (WCSPH: Mach above 0.3; any: compression above 10 %).
     The cloud's `probes` are sampled after every step (cloudProbes).
     Runs in parallel on a decomposed case (decomposePar, then mpirun -np
@@ -41,6 +45,9 @@ Usage
 #include "clockValue.H"
 #include "safeTimeWrite.H"
 #include "timeCompleteness.H"
+#include "incompleteLatestTimes.H"
+#include "caseLock.H"
+#include "stopSignal.H"
 #include "regimeMonitor.H"
 #include "cloudProbes.H"
 #include "IFstream.H"
@@ -57,20 +64,32 @@ int main(int argc, char *argv[])
 
     const word cloudName(args.getOrDefault<word>("cloud", "sph"));
 
-    // A write killed half-way is discarded; older cases' incomplete latest
-    // times are moved aside before the Time picks its start
-    safeTimeWrite::discardUnfinished(args.path());
+    // One run per case (before anything in it is touched); SIGTERM and
+    // SIGINT from here on end the run with a last write
+    caseLock lock(args.rootPath()/args.globalCaseName());
+    stopSignal stop;
+
+    // startFrom latestTime: the latest time complete on every processor.
+    // Later ones are held out of the Time's way while it picks its start,
+    // put back, and moved aside only once the inputs are checked
+    const fileName controlDictFile
+    (
+        args.rootPath()/args.globalCaseName()/"system"/"controlDict"
+    );
+    autoPtr<incompleteLatestTimes> incomplete;
     if
     (
-        isFile(args.rootPath()/args.globalCaseName()/"system"/"controlDict")
-     && dictionary(IFstream(args.rootPath()/args.globalCaseName()/"system"/"controlDict")())
+        isFile(controlDictFile)
+     && dictionary(IFstream(controlDictFile)())
        .getOrDefault<word>("startFrom", "") == "latestTime"
     )
     {
-        timeCompleteness::skipIncompleteLatest(args.path(), cloudName);
+        incomplete.reset(new incompleteLatestTimes(args.path(), cloudName));
+        incomplete->hide();
     }
 
     #include "createTime.H"
+    if (incomplete.valid()) incomplete->restore();
     timeCompleteness::checkStart(runTime, cloudName);
     {
         // The Time takes its value from the directory's name (timePrecision
@@ -96,6 +115,11 @@ int main(int argc, char *argv[])
     }
     #include "createMesh.H"
     #include "createFields.H"
+
+    // The inputs are good: now the case may change. A write killed
+    // half-way is discarded, incomplete latest times moved aside
+    safeTimeWrite::discardUnfinished(args.path());
+    if (incomplete.valid()) incomplete->moveAside();
 
     const clockValue wallStart(true);
     const scalar tStart = runTime.value();
@@ -159,8 +183,28 @@ int main(int argc, char *argv[])
 
         regime.check(cloud, solver->soundSpeed(), runTime.timeName());
 
-        // Staged: the time directory appears complete or not at all
-        safeTimeWrite::write(runTime, [&]{ runTime.write(); });
+        // SIGTERM/SIGINT: this step is done; write it and end (the same
+        // step on every processor)
+        const bool stopNow = stop.requested();
+        if (stopNow)
+        {
+            Info<< nl << stopSignal::name() << " caught: writing time "
+                << runTime.timeName() << " and stopping" << nl;
+            runTime.stopAt(Time::stopAtControls::saWriteNow);
+            runTime.setEndTime(runTime.value());
+        }
+
+        // Staged and checked: the time directory appears complete or not
+        // at all, and a failed write stops the run
+        safeTimeWrite staged(runTime, stopNow);
+        if (staged.active())
+        {
+            staged.commit
+            (
+                staged.run
+                ([&]{ return stopNow ? runTime.writeNow() : runTime.write(); })
+            );
+        }
     }
 
     const label nParticles = cloud.nParticles();

@@ -29,7 +29,8 @@ Description
     free surface's density deficit left out), and
     the inside fraction and coverage of the frame last passed (how well a
     shape holds after its time). Prints a table and writes
-    postProcessing/targetMetrics/<cloud>.dat.
+    postProcessing/targetMetrics/<cloud>.dat once every time is read (a
+    failed run writes nothing).
 
 Usage
     targetMetrics [-time ranges]
@@ -42,6 +43,7 @@ Usage
 #include "targetSurface.H"
 #include "timeSelector.H"
 #include "OFstream.H"
+#include "OStringStream.H"
 
 int main(int argc, char *argv[])
 {
@@ -105,8 +107,9 @@ int main(int argc, char *argv[])
     const scalar zMid =
         emptyDir >= 0 ? 0.5*(mesh.bounds().min()[emptyDir] + mesh.bounds().max()[emptyDir]) : 0;
 
-    mkDir(runTime.path()/"postProcessing"/"targetMetrics");
-    OFstream out(runTime.path()/"postProcessing"/"targetMetrics"/(cloudName + ".dat"));
+    // The rows are kept until every time is read: a failed read (a time
+    // without the cloud's fields) leaves no output folder behind
+    OStringStream out;
     out << "# time frame inside meanDistance coverage densityError KE"
         << " meanDensityError passedFrame insidePassed coveragePassed" << nl;
     Info<< "    time  frame  inside  distance  coverage  rho error        KE"
@@ -184,7 +187,16 @@ int main(int argc, char *argv[])
             << "  " << next[2] << "  " << err << "  " << ke << "  " << fp << "  "
             << passed[0] << "  " << passed[2] << nl;
     }
-    Info<< nl << "Wrote " << out.name() << nl << "End" << nl << endl;
+    const fileName outDir(runTime.path()/"postProcessing"/"targetMetrics");
+    mkDir(outDir);
+    OFstream file(outDir/(cloudName + ".dat"));
+    file << out.str().c_str();
+    if (!file.good())
+    {
+        FatalErrorInFunction
+            << "cannot write " << file.name() << exit(FatalError);
+    }
+    Info<< nl << "Wrote " << file.name() << nl << "End" << nl << endl;
     return 0;
 }
 

@@ -24,6 +24,9 @@ Description
             ring  { type torus;  centre (0 0 0.1); axis (0 1 0); R 0.06; r 0.02; }
         }
 
+    Every shape is made and checked (closed and manifold) before any STL
+    is written into constant/triSurface: a bad one leaves the case as it was.
+
 Usage
     targetShape [-size <edge length>]
 
@@ -35,8 +38,19 @@ Usage
 #include "clockTime.H"
 #include "targetShape.H"
 #include "targetSurface.H"
+#include "OSspecific.H"
+#include <cstdlib>
 
 using namespace Foam;
+
+// The staging folder, removed however the run ends (a FatalError exits
+// without unwinding)
+static fileName staging;
+
+static void removeStaging()
+{
+    if (staging.size()) rmDir(staging, true);
+}
 
 int main(int argc, char *argv[])
 {
@@ -66,18 +80,42 @@ int main(int argc, char *argv[])
     const dictionary& shapes = dict.subDict("shapes");
     const fileName dir = runTime.path()/runTime.constant()/"triSurface";
 
+    // Every shape made first (its dictionary checked), then meshed and
+    // checked in a staging folder: only when all are good do they move
+    // into triSurface, so a bad shape leaves the case as it was
+    DynamicList<word> names;
+    DynamicList<const dictionary*> dicts;
     for (const entry& e : shapes)
     {
         if (!e.isDict()) continue;
+        names.append(e.keyword());
+        dicts.append(&e.dict());
+    }
+    PtrList<targetShape> made(names.size());
+    forAll(names, i)
+    {
+        made.set(i, targetShape::New(*dicts[i]).ptr());
+    }
+
+    staging = runTime.path()/runTime.constant()/".targetShape";
+    rmDir(staging, true);
+    std::atexit(removeStaging);
+    forAll(names, i)
+    {
         clockTime clock;
-        const fileName file = dir/(e.keyword() + ".stl");
-        targetShape::New(e.dict())->writeSTL(size, file);
+        const fileName file = staging/(names[i] + ".stl");
+        made[i].writeSTL(size, file);
         // Read it back as a target: closed and manifold, or an error here
-        const targetSurface check(file, e.dict(), "type");
-        Info<< "    " << e.keyword() << ": " << check.nTriangles()
+        const targetSurface check(file, *dicts[i], "type");
+        Info<< "    " << names[i] << ": " << check.nTriangles()
             << " triangles, " << check.nComponents() << " piece(s), volume "
             << check.volume() << ", " << clock.timeIncrement() << " s -> "
-            << file << endl;
+            << dir/file.name() << endl;
+    }
+    mkDir(dir);
+    for (const word& name : names)
+    {
+        Foam::mv(staging/(name + ".stl"), dir/(name + ".stl"));
     }
 
     Info<< "End" << endl;

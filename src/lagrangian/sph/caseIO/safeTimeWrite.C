@@ -10,8 +10,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "safeTimeWrite.H"
+#include "writeCheck.H"
 #include "OSspecific.H"
+#include "Pstream.H"
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 
 const Foam::word Foam::safeTimeWrite::stagingName(".sphWrite");
@@ -63,6 +67,27 @@ void moveInto(const fileName& src, const fileName& dst)
     }
 }
 
+// What made a write fail: the errno of a failed call, else the writer's
+// last errno if it is one a write fails with, else a full file system
+// (its free space under 1 MB or 1 %: what a cut-short file on it means)
+string writeCause(const int checkErrno, const int writerErrno, const fileName& dir)
+{
+    int e = checkErrno;
+    if (!e)
+    {
+        for (const int w : {ENOSPC, EDQUOT, EIO, EFBIG, EROFS})
+        {
+            if (writerErrno == w) e = w;
+        }
+    }
+    if (!e)
+    {
+        const double avail = writeCheck::freeBytes(dir);
+        if (avail >= 0 && avail < 1048576) e = ENOSPC;
+    }
+    return e ? string(std::strerror(e)) : string("cause unknown");
+}
+
 // The times this run committed, oldest first, for purgeWrite: Time purges
 // inside the staging folder (its case name is redirected), so the purge of
 // the case's own times is done here, after each commit
@@ -75,12 +100,15 @@ Foam::safeTimeWrite::safeTimeWrite(Time& runTime, const bool force)
 :
     runTime_(runTime),
     caseName_(runTime.caseName()),
-    active_(force || runTime.writeTime())
+    active_(force || runTime.writeTime()),
+    writerErrno_(0)
 {
     if (active_)
     {
         const fileName staged(runTime_.path()/stagingName/runTime_.timeName());
         rmDir(staged, true);
+        // A folder that cannot be made shows in commit()'s check, on every
+        // processor at the same point
         mkDir(staged);
         // Time's own purge removes a staged copy of the oldest time: give
         // it one, empty, so that it finds what it looks for
@@ -89,6 +117,8 @@ Foam::safeTimeWrite::safeTimeWrite(Time& runTime, const bool force)
             mkDir(runTime_.path()/stagingName/t);
         }
         runTime_.caseName() = caseName_/stagingName;
+        // The writer's streams leave their errno: start from none
+        errno = 0;
     }
 }
 
@@ -103,13 +133,85 @@ Foam::safeTimeWrite::~safeTimeWrite()
 }
 
 
-void Foam::safeTimeWrite::commit()
+void Foam::safeTimeWrite::fail(const string& problem, const string& cause)
+{
+    // The file system as the write left it, then nothing of it kept
+    const string fileSystem(writeCheck::fileSystem(runTime_.path()));
+    rmDir(runTime_.path()/stagingName, true);
+    active_ = false;
+    word last("none");
+    for (const instant& t : TimePaths::findTimes(runTime_.path()))
+    {
+        if (t.name() != "constant" && t.name() != runTime_.timeName()) last = t.name();
+    }
+    FatalErrorInFunction
+        << "writing time " << runTime_.timeName() << " failed: "
+        << (problem.empty() ? "another processor's write failed" : problem.c_str())
+        << " (" << cause.c_str() << ")" << nl
+        << "    on the file system " << fileSystem.c_str() << nl
+        << "    Nothing of time " << runTime_.timeName() << " was kept; the"
+        << " latest complete time in " << runTime_.path() << " is " << last
+        << ". Free space and restart (startFrom latestTime)"
+        << exit(FatalError);
+}
+
+
+bool Foam::safeTimeWrite::run(const std::function<bool()>& writer)
+{
+    // OpenFOAM's streams stop a write that fails mid-file (a full disk)
+    // with a FatalIOError: caught here, so commit() can clean up and say why
+    const bool ioThrows = FatalIOError.throwExceptions(true);
+    const bool throws = FatalError.throwExceptions(true);
+    bool ok = false;
+    try
+    {
+        ok = writer();
+    }
+    catch (const Foam::error& e)
+    {
+        writerError_ = e.message();
+        writerErrno_ = errno;
+    }
+    FatalIOError.throwExceptions(ioThrows);
+    FatalError.throwExceptions(throws);
+    return ok;
+}
+
+
+void Foam::safeTimeWrite::commit(const bool written)
 {
     if (!active_) return;
+    const int writerErrno = writerErrno_ ? writerErrno_ : errno;
     runTime_.caseName() = caseName_;
     const fileName stage(runTime_.path()/stagingName);
-    moveInto(stage/runTime_.timeName(), runTime_.timePath());
+    const fileName staged(stage/runTime_.timeName());
+
+    // Every file whole and on the disk before the rename; a time is
+    // committed on every processor or on none
+    int checkErrno = 0;
+    const string problem
+    (
+        written
+      ? writeCheck::check(staged, checkErrno)
+      : writerError_.size() ? writerError_
+      : string("the writer reported a stream error")
+    );
+    bool ok = problem.empty();
+    if (Pstream::parRun()) reduce(ok, andOp<bool>());
+    if (!ok)
+    {
+        fail
+        (
+            problem,
+            problem.empty() ? string("see that processor's error")
+          : writeCause(checkErrno, writerErrno, runTime_.path())
+        );
+    }
+
+    moveInto(staged, runTime_.timePath());
     rmDir(stage, true);
+    // The renames reach the disk with the case folder's entry
+    writeCheck::syncDir(runTime_.path());
     active_ = false;
 
     const label purge =
@@ -137,8 +239,10 @@ void Foam::safeTimeWrite::write
 )
 {
     safeTimeWrite staged(runTime, force);
-    write();
-    staged.commit();
+    if (staged.active())
+    {
+        staged.commit(staged.run([&]{ write(); return true; }));
+    }
 }
 
 

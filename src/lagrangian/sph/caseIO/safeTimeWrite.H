@@ -21,6 +21,13 @@ Description
     a cloud's folder (lagrangian/<cloud>) replaced as a whole so its
     fields always belong together.
 
+    Before the rename every staged file is checked (writeCheck: non-empty,
+    ending with OpenFOAM's end divider, fsync'd, folders too): a failed
+    write (a full disk, an I/O error) removes the staged files and stops
+    with a FatalError naming the time, the cause and the file system, so
+    the case keeps its complete times only. In parallel a time is renamed
+    on every processor or on none.
+
     Works by redirecting Time's case name (as processor cases do), so any
     object written through the Time goes to the staging folder; purgeWrite
     is done here, after each commit, on the case's own times.
@@ -49,6 +56,14 @@ class safeTimeWrite
     //- Staging is on (a write time, or forced)
     bool active_;
 
+    //- A writer's error (a FatalIOError of its streams) and its errno
+    string writerError_;
+    int writerErrno_;
+
+    //- Remove the staged files and stop: problem (empty: another
+    //  processor's) and its cause
+    void fail(const string& problem, const string& cause);
+
 public:
 
     //- The staging folder's name inside the case
@@ -66,8 +81,15 @@ public:
 
     bool active() const { return active_; }
 
-    //- Move what was staged into the case and restore the case name
-    void commit();
+    //- Run a writer (returning what Time::write returns) with OpenFOAM's
+    //  stream errors caught: false when it failed, its message kept for
+    //  commit()
+    bool run(const std::function<bool()>& writer);
+
+    //- Check what was staged and move it into the case (restoring the
+    //  case name); written: what the writer returned (false: a stream
+    //  failed). A failed check is a FatalError
+    void commit(const bool written);
 
     //- Run write() staged (at a write time, or always with force) and
     //  commit what it wrote

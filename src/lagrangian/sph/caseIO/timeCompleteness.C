@@ -10,11 +10,11 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "timeCompleteness.H"
+#include "writeCheck.H"
 #include "Time.H"
 #include "OSspecific.H"
 #include "cloud.H"
 #include "sphParticle.H"
-#include <fstream>
 
 namespace
 {
@@ -32,29 +32,11 @@ wordList cloudFiles()
     return files;
 }
 
-// A file OpenFOAM finished writing ends with its end divider (ascii and
-// binary alike); compressed files are not looked into
-bool finished(const fileName& file)
-{
-    if (file.hasExt("gz")) return true;
-    std::ifstream is(file.c_str(), std::ios::binary | std::ios::ate);
-    const std::streamoff size = is.tellg();
-    if (!is.good() || size <= 0) return false;
-    const std::streamoff n = std::min<std::streamoff>(size, 200);
-    std::string tail(n, '\0');
-    is.seekg(size - n);
-    is.read(&tail[0], n);
-    tail.erase(tail.find_last_not_of(" \n\r\t") + 1);
-    const std::string last(tail.substr(tail.rfind('\n') + 1));
-    return last.size() > 6 && last.compare(0, 4, "// *") == 0
-        && last.compare(last.size() - 2, 2, "//") == 0;
-}
-
 void checkFiles(const fileName& dir, const fileName& rel, DynamicList<word>& bad)
 {
     for (const fileName& f : readDir(dir/rel, fileName::FILE, false, false))
     {
-        if (!finished(dir/rel/f)) bad.append("truncated " + rel/f);
+        if (!writeCheck::finished(dir/rel/f)) bad.append("truncated " + rel/f);
     }
     for (const fileName& d : readDir(dir/rel, fileName::DIRECTORY, false, false))
     {
@@ -93,40 +75,6 @@ Foam::wordList Foam::timeCompleteness::problems
     checkFiles(dir, cloud::prefix, bad);
     checkFiles(dir, "uniform", bad);
     return wordList(std::move(bad));
-}
-
-
-void Foam::timeCompleteness::skipIncompleteLatest
-(
-    const fileName& casePath,
-    const word& cloudName
-)
-{
-    DynamicList<instant> times;
-    for (const instant& t : TimePaths::findTimes(casePath))
-    {
-        if (t.name() != "constant") times.append(t);
-    }
-    // Keep the first time: with nothing complete to fall back on, the
-    // start-time check says what is wrong
-    for (label i = times.size() - 1; i > 0; --i)
-    {
-        const word& name = times[i].name();
-        const wordList bad(problems(casePath, name, cloudName, false));
-        if (bad.empty()) return;
-
-        fileName aside(casePath/name + ".incomplete");
-        for (label k = 1; exists(aside, false, false); ++k)
-        {
-            aside = casePath/name + ".incomplete" + Foam::name(k);
-        }
-        Foam::mv(casePath/name, aside);
-        WarningInFunction
-            << "time " << name << " is incomplete (" << bad << "): moved to "
-            << aside.name() << "; a restart from the latest time continues"
-            << " from " << times[i - 1].name() << " if that is complete"
-            << endl;
-    }
 }
 
 

@@ -16,8 +16,10 @@ Description
     (positions and every field sphParticle writes) must be there, the time
     dictionary (uniform/time) too unless it is the case's first time, and
     every file under lagrangian/ and uniform/ must end with OpenFOAM's end
-    divider (a file cut short by a kill or a full disk does not). safeTimeWrite keeps new runs complete;
-    this guards restarts from older or damaged cases.
+    divider (a file cut short by a kill or a full disk does not).
+    safeTimeWrite keeps new runs complete; this guards restarts from older
+    or damaged cases (incompleteLatestTimes holds startFrom latestTime to
+    the latest time complete on every processor).
 
 SourceFiles
     timeCompleteness.C
@@ -48,15 +50,6 @@ public:
         const word& timeName,
         const word& cloudName,
         const bool firstTime
-    );
-
-    //- Before the Time is built: move incomplete latest times aside
-    //  (<time>.incomplete), with a warning naming what each lacks, so that
-    //  startFrom latestTime continues from the latest complete time
-    static void skipIncompleteLatest
-    (
-        const fileName& casePath,
-        const word& cloudName
     );
 
     //- The start time must be complete: a FatalError naming what it lacks
