@@ -188,7 +188,7 @@ int main(int argc, char *argv[])
         const bool stopNow = stop.requested();
         if (stopNow)
         {
-            Info<< nl << stopSignal::name() << " caught: writing time "
+            Info<< nl << stop.name() << " caught: writing time "
                 << runTime.timeName() << " and stopping" << nl;
             runTime.stopAt(Time::stopAtControls::saWriteNow);
             runTime.setEndTime(runTime.value());

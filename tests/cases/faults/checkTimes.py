@@ -35,8 +35,10 @@ def problems(folder, decomposed):
     bad = []
     for t in times(folder):
         d = os.path.join(folder, t)
+        # decomposePar writes no positions (a Cloud reads coordinates)
+        cloud = [f for f in CLOUD if not (decomposed and t == "0" and f == "positions")]
         need = [] if decomposed and not os.path.isdir(os.path.join(d, "lagrangian", "sph")) \
-            else [os.path.join("lagrangian", "sph", f) for f in CLOUD]
+            else [os.path.join("lagrangian", "sph", f) for f in cloud]
         if t != "0":
             need += ["uniform/time", "U.sph", "p.sph", "alpha.sph"]
         for f in need:

@@ -106,7 +106,7 @@ Foam::string Foam::caseLock::take()
         {
             const bool alive = pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM);
             WarningInFunction
-                << "stale lock file " << file_ << " of " << holder.c_str()
+                << "stale lock file " << file_.c_str() << " of " << holder.c_str()
                 << (alive ? " (a process with that pid runs, but does not hold it)"
                           : " (no such process: a run that was killed)")
                 << ": taken over" << endl;

@@ -34,7 +34,7 @@ void restoreAtExit()
 string joined(const wordList& words)
 {
     OStringStream os;
-    forAll(words, i) os << (i ? ", " : "") << words[i];
+    forAll(words, i) os << (i ? ", " : "") << words[i].c_str();
     return os.str();
 }
 
@@ -95,7 +95,7 @@ Foam::incompleteLatestTimes::incompleteLatestTimes
         if (Pstream::parRun())
         {
             OStringStream os;
-            forAll(procWhy, p) os << (p ? "; " : "") << "processor" << p << ": " << procWhy[p];
+            forAll(procWhy, p) os << (p ? "; " : "") << "processor" << p << ": " << procWhy[p].c_str();
             text = os.str();
         }
         names.append(name);
@@ -169,9 +169,9 @@ void Foam::incompleteLatestTimes::moveAside()
     forAll(names_, i)
     {
         WarningInFunction
-            << "time " << names_[i] << " is incomplete (" << why_[i]
+            << "time " << names_[i] << " is incomplete (" << why_[i].c_str()
             << "): moved to "
-            << (aside_[i].size() ? fileName(aside_[i].name()) : fileName(names_[i] + ".incomplete"))
+            << (aside_[i].size() ? aside_[i].name() : names_[i] + ".incomplete").c_str()
             << (Pstream::parRun() ? " on the processors that have it" : "")
             << "; a restart from the latest time continues from " << start_
             << endl;

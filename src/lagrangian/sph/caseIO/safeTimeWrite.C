@@ -150,7 +150,7 @@ void Foam::safeTimeWrite::fail(const string& problem, const string& cause)
         << " (" << cause.c_str() << ")" << nl
         << "    on the file system " << fileSystem.c_str() << nl
         << "    Nothing of time " << runTime_.timeName() << " was kept; the"
-        << " latest complete time in " << runTime_.path() << " is " << last
+        << " latest complete time in " << runTime_.path().c_str() << " is " << last
         << ". Free space and restart (startFrom latestTime)"
         << exit(FatalError);
 }

@@ -40,6 +40,8 @@ void install(const int sig, struct sigaction& old)
 
 
 Foam::stopSignal::stopSignal()
+:
+    signal_(0)
 {
     install(SIGTERM, oldTerm_);
     install(SIGINT, oldInt_);
@@ -53,15 +55,15 @@ Foam::stopSignal::~stopSignal()
 }
 
 
-bool Foam::stopSignal::requested() const
+bool Foam::stopSignal::requested()
 {
-    bool stop = caught != 0;
-    if (Pstream::parRun()) reduce(stop, orOp<bool>());
-    return stop;
+    signal_ = caught;
+    if (Pstream::parRun()) reduce(signal_, maxOp<int>());
+    return signal_ != 0;
 }
 
 
-const char* Foam::stopSignal::name()
+const char* Foam::stopSignal::name() const
 {
-    return caught == SIGTERM ? "SIGTERM" : caught == SIGINT ? "SIGINT" : "a signal";
+    return signal_ == SIGTERM ? "SIGTERM" : signal_ == SIGINT ? "SIGINT" : "a signal";
 }

@@ -40,6 +40,9 @@ class stopSignal
     struct sigaction oldTerm_;
     struct sigaction oldInt_;
 
+    //- The signal caught on any processor (0: none), as last reduced
+    int signal_;
+
 public:
 
     //- Catch SIGTERM and SIGINT
@@ -52,11 +55,10 @@ public:
     ~stopSignal();
 
     //- A stop was asked for, on any processor (collective in parallel)
-    bool requested() const;
+    bool requested();
 
-    //- The signal caught ("SIGTERM", "SIGINT"; "a signal" on a processor
-    //  that caught none)
-    static const char* name();
+    //- The signal that asked for it ("SIGTERM", "SIGINT")
+    const char* name() const;
 };
 
 } // End namespace Foam
