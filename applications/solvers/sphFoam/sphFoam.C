@@ -27,8 +27,9 @@ Description
     the latest time complete on every processor, moving later ones aside
     once the inputs are checked (incompleteLatestTimes). One run per case
     (caseLock: <case>/.sphFoam.lock). SIGTERM or SIGINT writes the current
-    step's time and ends with status 0 (stopSignal). Warns once when the run leaves its
-    solver's regime (WCSPH: Mach above 0.3; any: compression above 10 %).
+    step's time and ends with status 0 (stopSignal). Warns once when the
+    run leaves its solver's regime (WCSPH: Mach above 0.3; any:
+    compression above 10 %).
     The cloud's `probes` are sampled after every step (cloudProbes).
     Runs in parallel on a decomposed case (decomposePar, then mpirun -np
     N sphFoam -parallel): each processor owns the particles in its cells
