@@ -69,7 +69,7 @@ void moveInto(const fileName& src, const fileName& dst)
 
 // What made a write fail: the errno of a failed call, else the writer's
 // last errno if it is one a write fails with, else a full file system
-// (its free space under 1 MB or 1 %: what a cut-short file on it means)
+// (under 1 MB free: what a cut-short file on it means)
 string writeCause(const int checkErrno, const int writerErrno, const fileName& dir)
 {
     int e = checkErrno;
@@ -210,7 +210,9 @@ void Foam::safeTimeWrite::commit(const bool written)
 
     moveInto(staged, runTime_.timePath());
     rmDir(stage, true);
-    // The renames reach the disk with the case folder's entry
+    // The renames reach the disk with the folders' entries (a merge
+    // renames inside the time's folder)
+    writeCheck::syncDir(runTime_.timePath());
     writeCheck::syncDir(runTime_.path());
     active_ = false;
 
