@@ -13,6 +13,8 @@ License
 #include "writeCheck.H"
 #include "OSspecific.H"
 #include "Pstream.H"
+#include "OStringStream.H"
+#include "stringList.H"
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -133,7 +135,12 @@ Foam::safeTimeWrite::~safeTimeWrite()
 }
 
 
-void Foam::safeTimeWrite::fail(const string& problem, const string& cause)
+void Foam::safeTimeWrite::fail
+(
+    const string& problem,
+    const string& cause,
+    const bool together
+)
 {
     // The file system as the write left it, then nothing of it kept
     const string fileSystem(writeCheck::fileSystem(runTime_.path()));
@@ -144,11 +151,32 @@ void Foam::safeTimeWrite::fail(const string& problem, const string& cause)
     {
         if (t.name() != "constant" && t.name() != runTime_.timeName()) last = t.name();
     }
+    // Every processor here together: the master says what failed where
+    // (a FatalError on all would race MPI_Abort and lose the text)
+    stringList why(Pstream::nProcs());
+    why[Pstream::myProcNo()] =
+        problem.empty() ? string()
+      : problem + " (" + cause + ")\n    on the file system " + fileSystem;
+    if (together)
+    {
+        Pstream::gatherList(why);
+        if (!Pstream::master())
+        {
+            // Ended by the master's exit
+            string none;
+            Pstream::scatter(none);
+        }
+    }
+    OStringStream os;
+    forAll(why, p)
+    {
+        if (why[p].empty()) continue;
+        if (Pstream::parRun() && together) os << nl << "    processor" << p << ": ";
+        os << why[p].c_str();
+    }
     FatalErrorInFunction
         << "writing time " << runTime_.timeName() << " failed: "
-        << (problem.empty() ? "another processor's write failed" : problem.c_str())
-        << " (" << cause.c_str() << ")" << nl
-        << "    on the file system " << fileSystem.c_str() << nl
+        << os.str().c_str() << nl
         << "    Nothing of time " << runTime_.timeName() << " was kept; the"
         << " latest complete time in " << runTime_.path().c_str() << " is " << last
         << ". Free space and restart (startFrom latestTime)"
@@ -186,6 +214,14 @@ void Foam::safeTimeWrite::commit(const bool written)
     const fileName stage(runTime_.path()/stagingName);
     const fileName staged(stage/runTime_.timeName());
 
+    // A writer stopped part-way may have left the others in one of its
+    // collective calls: this processor stops alone (its exit ends them,
+    // before any of them can commit)
+    if (!written && writerError_.size() && Pstream::parRun())
+    {
+        fail(writerError_, writeCause(0, writerErrno, runTime_.path()), false);
+    }
+
     // Every file whole and on the disk before the rename; a time is
     // committed on every processor or on none
     int checkErrno = 0;
@@ -203,8 +239,9 @@ void Foam::safeTimeWrite::commit(const bool written)
         fail
         (
             problem,
-            problem.empty() ? string("see that processor's error")
-          : writeCause(checkErrno, writerErrno, runTime_.path())
+            problem.empty() ? string()
+          : writeCause(checkErrno, writerErrno, runTime_.path()),
+            true
         );
     }
 

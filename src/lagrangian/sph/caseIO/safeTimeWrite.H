@@ -26,7 +26,8 @@ Description
     write (a full disk, an I/O error) removes the staged files and stops
     with a FatalError naming the time, the cause and the file system, so
     the case keeps its complete times only. In parallel a time is renamed
-    on every processor or on none.
+    on every processor or on none (a processor whose writer failed
+    part-way stops alone: the others, waiting for it, cannot commit).
 
     Works by redirecting Time's case name (as processor cases do), so any
     object written through the Time goes to the staging folder; purgeWrite
@@ -60,9 +61,10 @@ class safeTimeWrite
     string writerError_;
     int writerErrno_;
 
-    //- Remove the staged files and stop: problem (empty: another
-    //  processor's) and its cause
-    void fail(const string& problem, const string& cause);
+    //- Remove the staged files and stop: this processor's problem (empty:
+    //  none) and its cause; together: every processor is here (in
+    //  parallel the master then reports them all)
+    void fail(const string& problem, const string& cause, const bool together);
 
 public:
 
