@@ -24,6 +24,9 @@ Description
             ring  { type torus;  centre (0 0 0.1); axis (0 1 0); R 0.06; r 0.02; }
         }
 
+    Every shape is made and checked (closed and manifold) before any STL
+    is written into constant/triSurface: a bad one leaves the case as it was.
+
 Usage
     targetShape [-size <edge length>]
 
@@ -38,8 +41,19 @@ Usage
 #include "targetShape.H"
 #include "targetSurface.H"
 #include "mathematicalConstants.H"
+#include "OSspecific.H"
+#include <cstdlib>
 
 using namespace Foam;
+
+// The staging folder, removed however the run ends (a FatalError exits
+// without unwinding)
+static fileName staging;
+
+static void removeStaging()
+{
+    if (staging.size()) rmDir(staging, true);
+}
 
 int main(int argc, char *argv[])
 {
@@ -70,8 +84,9 @@ int main(int argc, char *argv[])
     const dictionary& shapes = keywords::subDict(dict, "shapes");
     const fileName dir = runTime.path()/runTime.constant()/"triSurface";
 
-    // Every shape made and checked, and every keyword known, before any
-    // file is written
+    // Every shape made and checked, and every keyword known, then meshed
+    // and checked in a staging folder: only when all are good do they move
+    // into triSurface, so a bad shape leaves the case as it was
     PtrList<targetShape> made;
     wordList names;
     for (const entry& e : shapes)
@@ -97,17 +112,25 @@ int main(int argc, char *argv[])
     }
     keywords::check(dict);
 
-    forAll(made, k)
+    staging = runTime.path()/runTime.constant()/".targetShape";
+    rmDir(staging, true);
+    std::atexit(removeStaging);
+    forAll(names, i)
     {
         clockTime clock;
-        const fileName file = dir/(names[k] + ".stl");
-        made[k].writeSTL(size, file);
+        const fileName file = staging/(names[i] + ".stl");
+        made[i].writeSTL(size, file);
         // Read it back as a target: closed and manifold, or an error here
-        const targetSurface check(file, shapes.subDict(names[k]), "type");
-        Info<< "    " << names[k] << ": " << check.nTriangles()
+        const targetSurface check(file, shapes.subDict(names[i]), "type");
+        Info<< "    " << names[i] << ": " << check.nTriangles()
             << " triangles, " << check.nComponents() << " piece(s), volume "
             << check.volume() << ", " << clock.timeIncrement() << " s -> "
-            << file << endl;
+            << dir/file.name() << endl;
+    }
+    mkDir(dir);
+    for (const word& name : names)
+    {
+        Foam::mv(staging/(name + ".stl"), dir/(name + ".stl"));
     }
 
     Info<< "End" << endl;

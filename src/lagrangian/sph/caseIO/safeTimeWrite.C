@@ -10,8 +10,14 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "safeTimeWrite.H"
+#include "writeCheck.H"
 #include "OSspecific.H"
+#include "Pstream.H"
+#include "OStringStream.H"
+#include "stringList.H"
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 
 const Foam::word Foam::safeTimeWrite::stagingName(".sphWrite");
@@ -63,6 +69,27 @@ void moveInto(const fileName& src, const fileName& dst)
     }
 }
 
+// What made a write fail: the errno of a failed call, else the writer's
+// last errno if it is one a write fails with, else a full file system
+// (under 1 MB free: what a cut-short file on it means)
+string writeCause(const int checkErrno, const int writerErrno, const fileName& dir)
+{
+    int e = checkErrno;
+    if (!e)
+    {
+        for (const int w : {ENOSPC, EDQUOT, EIO, EFBIG, EROFS})
+        {
+            if (writerErrno == w) e = w;
+        }
+    }
+    if (!e)
+    {
+        const double avail = writeCheck::freeBytes(dir);
+        if (avail >= 0 && avail < 1048576) e = ENOSPC;
+    }
+    return e ? string(std::strerror(e)) : string("cause unknown");
+}
+
 // The times this run committed, oldest first, for purgeWrite: Time purges
 // inside the staging folder (its case name is redirected), so the purge of
 // the case's own times is done here, after each commit
@@ -75,12 +102,15 @@ Foam::safeTimeWrite::safeTimeWrite(Time& runTime, const bool force)
 :
     runTime_(runTime),
     caseName_(runTime.caseName()),
-    active_(force || runTime.writeTime())
+    active_(force || runTime.writeTime()),
+    writerErrno_(0)
 {
     if (active_)
     {
         const fileName staged(runTime_.path()/stagingName/runTime_.timeName());
         rmDir(staged, true);
+        // A folder that cannot be made shows in commit()'s check, on every
+        // processor at the same point
         mkDir(staged);
         // Time's own purge removes a staged copy of the oldest time: give
         // it one, empty, so that it finds what it looks for
@@ -89,6 +119,8 @@ Foam::safeTimeWrite::safeTimeWrite(Time& runTime, const bool force)
             mkDir(runTime_.path()/stagingName/t);
         }
         runTime_.caseName() = caseName_/stagingName;
+        // The writer's streams leave their errno: start from none
+        errno = 0;
     }
 }
 
@@ -103,13 +135,122 @@ Foam::safeTimeWrite::~safeTimeWrite()
 }
 
 
-void Foam::safeTimeWrite::commit()
+void Foam::safeTimeWrite::fail
+(
+    const string& problem,
+    const string& cause,
+    const bool together
+)
+{
+    // The file system as the write left it, then nothing of it kept
+    const string fileSystem(writeCheck::fileSystem(runTime_.path()));
+    rmDir(runTime_.path()/stagingName, true);
+    active_ = false;
+    word last("none");
+    for (const instant& t : TimePaths::findTimes(runTime_.path()))
+    {
+        if (t.name() != "constant" && t.name() != runTime_.timeName()) last = t.name();
+    }
+    // Every processor here together: the master says what failed where
+    // (a FatalError on all would race MPI_Abort and lose the text)
+    stringList why(Pstream::nProcs());
+    why[Pstream::myProcNo()] =
+        problem.empty() ? string()
+      : problem + " (" + cause + ")\n    on the file system " + fileSystem;
+    if (together)
+    {
+        Pstream::gatherList(why);
+        if (!Pstream::master())
+        {
+            // Ended by the master's exit
+            string none;
+            Pstream::scatter(none);
+        }
+    }
+    OStringStream os;
+    forAll(why, p)
+    {
+        if (why[p].empty()) continue;
+        if (Pstream::parRun() && together) os << nl << "    processor" << p << ": ";
+        os << why[p].c_str();
+    }
+    FatalErrorInFunction
+        << "writing time " << runTime_.timeName() << " failed: "
+        << os.str().c_str() << nl
+        << "    Nothing of time " << runTime_.timeName() << " was kept; the"
+        << " latest complete time in " << runTime_.path().c_str() << " is " << last
+        << ". Free space and restart (startFrom latestTime)"
+        << exit(FatalError);
+}
+
+
+bool Foam::safeTimeWrite::run(const std::function<bool()>& writer)
+{
+    // OpenFOAM's streams stop a write that fails mid-file (a full disk)
+    // with a FatalIOError: caught here, so commit() can clean up and say why
+    const bool ioThrows = FatalIOError.throwExceptions(true);
+    const bool throws = FatalError.throwExceptions(true);
+    bool ok = false;
+    try
+    {
+        ok = writer();
+    }
+    catch (const Foam::error& e)
+    {
+        writerError_ = e.message();
+        writerErrno_ = errno;
+    }
+    FatalIOError.throwExceptions(ioThrows);
+    FatalError.throwExceptions(throws);
+    return ok;
+}
+
+
+void Foam::safeTimeWrite::commit(const bool written)
 {
     if (!active_) return;
+    const int writerErrno = writerErrno_ ? writerErrno_ : errno;
     runTime_.caseName() = caseName_;
     const fileName stage(runTime_.path()/stagingName);
-    moveInto(stage/runTime_.timeName(), runTime_.timePath());
+    const fileName staged(stage/runTime_.timeName());
+
+    // A writer stopped part-way may have left the others in one of its
+    // collective calls: this processor stops alone (its exit ends them,
+    // before any of them can commit)
+    if (!written && writerError_.size() && Pstream::parRun())
+    {
+        fail(writerError_, writeCause(0, writerErrno, runTime_.path()), false);
+    }
+
+    // Every file whole and on the disk before the rename; a time is
+    // committed on every processor or on none
+    int checkErrno = 0;
+    const string problem
+    (
+        written
+      ? writeCheck::check(staged, checkErrno)
+      : writerError_.size() ? writerError_
+      : string("the writer reported a stream error")
+    );
+    bool ok = problem.empty();
+    if (Pstream::parRun()) reduce(ok, andOp<bool>());
+    if (!ok)
+    {
+        fail
+        (
+            problem,
+            problem.empty() ? string()
+          : writeCause(checkErrno, writerErrno, runTime_.path()),
+            true
+        );
+    }
+
+    moveInto(staged, runTime_.timePath());
     rmDir(stage, true);
+    // The renames reach the disk with the folders' entries (a merge
+    // renames inside the time's folder)
+    writeCheck::syncDir(runTime_.timePath());
+    writeCheck::syncDir(runTime_.path());
     active_ = false;
 
     const label purge =
@@ -137,8 +278,10 @@ void Foam::safeTimeWrite::write
 )
 {
     safeTimeWrite staged(runTime, force);
-    write();
-    staged.commit();
+    if (staged.active())
+    {
+        staged.commit(staged.run([&]{ write(); return true; }));
+    }
 }
 
 
