@@ -19,7 +19,9 @@ Description
     dies, so a lock file left by a killed run is stale: it is taken over
     with a warning naming the dead process. A lock file from another host
     is refused (its flock may not reach here): remove it if no run is
-    there. Removed at the end of the run, a FatalError's exit included.
+    there. Removed at the end of the run, a serial FatalError's exit
+    included; a parallel FatalError ends by MPI_Abort, which skips it: the
+    file stays, stale, for the next run to take over.
 
     In parallel the master takes it in the global case folder and every
     processor stops if it is refused.
