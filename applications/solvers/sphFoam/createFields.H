@@ -63,22 +63,27 @@ cloudProbes probes(cloud);
 // Every keyword given was read by a model: a misspelt or misplaced one is an
 // error naming it, not a setting silently ignored. controlDict also holds
 // the Time's own keywords (OpenFOAM v1912 db/Time/TimeIO.C, Time.C)
-keywords::check(cloud.dict());
-for
-(
-    const word& key
-  : {
-        "application", "startFrom", "startTime", "stopAt", "endTime",
-        "deltaT", "writeControl", "writeInterval", "writeFrequency",
-        "purgeWrite", "writeFormat", "writePrecision", "writeCompression",
-        "timeFormat", "timePrecision", "runTimeModifiable", "adjustTimeStep",
-        "graphFormat", "writeVersion", "functions", "libs", "DebugSwitches",
-        "InfoSwitches", "OptimisationSwitches", "DimensionSets",
-        "DimensionedConstants", "profiling", "cacheTemporaryObjects"
-    }
-)
+// In parallel the slaves' dictionaries come from the master's stream (all
+// named IOstream): the master checks them
+if (Pstream::master())
 {
-    keywords::markWhole(controlDict, key);
+    keywords::check(cloud.dict());
+    for
+    (
+        const word& key
+      : {
+            "application", "startFrom", "startTime", "stopAt", "endTime",
+            "deltaT", "writeControl", "writeInterval", "writeFrequency",
+            "purgeWrite", "writeFormat", "writePrecision", "writeCompression",
+            "timeFormat", "timePrecision", "runTimeModifiable", "adjustTimeStep",
+            "graphFormat", "writeVersion", "functions", "libs", "DebugSwitches",
+            "InfoSwitches", "OptimisationSwitches", "DimensionSets",
+            "DimensionedConstants", "profiling", "cacheTemporaryObjects"
+        }
+    )
+    {
+        keywords::markWhole(controlDict, key);
+    }
+    keywords::check(controlDict);
 }
-keywords::check(controlDict);
 probes.open();

@@ -41,7 +41,11 @@ public:
     none(const dictionary& dict, const fileName& surfaceDir)
     :
         controlModel(dict, surfaceDir)
-    {}
+    {
+        // `type none` switches control off and keeps the settings for
+        // when it is switched on again
+        keywords::markWhole(dict);
+    }
 
     virtual bool active() const { return false; }
 
