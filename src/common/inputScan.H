@@ -120,8 +120,11 @@ struct scanner
     {
         const word d(t.wordToken());
         if (!next()) return;
-        if ((d == "#include" || d == "#includeEtc" || d == "#sinclude"
-          || d == "#includeIfPresent") && t.isString() && d != "#includeEtc")
+        if
+        (
+            (d == "#include" || d == "#sinclude" || d == "#includeIfPresent")
+         && t.isString()
+        )
         {
             fileName f(t.stringToken());
             f.expand();

@@ -247,15 +247,21 @@ inline label editDistance(const std::string& a, const std::string& b)
 }
 
 
+//- A file's raw text ("" when it cannot be read)
+inline std::string fileText(const fileName& file)
+{
+    std::ifstream is(file);
+    std::stringstream ss;
+    if (is) ss << is.rdbuf();
+    return ss.str();
+}
+
+
 //- The $variables a dictionary's file uses (its raw text, includes aside)
 inline std::set<std::string> variablesUsed(const fileName& file)
 {
     std::set<std::string> vars;
-    std::ifstream is(file);
-    if (!is) return vars;
-    std::stringstream ss;
-    ss << is.rdbuf();
-    const std::string text = ss.str();
+    const std::string text = fileText(file);
     static const std::regex ref(R"re(\$\{?:*([A-Za-z_][A-Za-z0-9_]*))re");
     for (auto it = std::sregex_iterator(text.begin(), text.end(), ref);
          it != std::sregex_iterator(); ++it)
@@ -271,11 +277,7 @@ inline std::set<std::string> variablesUsed(const fileName& file)
 inline std::set<std::string> includedKeys(const fileName& file)
 {
     std::set<std::string> keys;
-    std::ifstream is(file);
-    if (!is) return keys;
-    std::stringstream ss;
-    ss << is.rdbuf();
-    const std::string text = ss.str();
+    const std::string text = fileText(file);
     static const std::regex inc(R"re(#(s?include|includeIfPresent)\s+"([^"]+)")re");
     for (auto it = std::sregex_iterator(text.begin(), text.end(), inc);
          it != std::sregex_iterator(); ++it)
@@ -312,8 +314,7 @@ namespace detail
 inline void check
 (
     const dictionary& dict,
-    const std::set<std::string>& vars,
-    const fileName& file
+    const std::set<std::string>& vars
 )
 {
     auto iter = registry().find(dict.name());
@@ -328,7 +329,7 @@ inline void check
         if (key == "FoamFile") continue;
         if (read.count(key))
         {
-            if (e.isDict()) check(e.dict(), vars, file);
+            if (e.isDict()) check(e.dict(), vars);
             continue;
         }
         // Shared parameters: used as $key, or from an #include'd file
@@ -375,7 +376,7 @@ inline void check(const dictionary& dict)
     std::set<std::string> shared(variablesUsed(file));
     const std::set<std::string> included(includedKeys(file));
     shared.insert(included.begin(), included.end());
-    detail::check(dict, shared, file);
+    detail::check(dict, shared);
 }
 
 } // End namespace keywords

@@ -29,6 +29,26 @@ Description
 namespace Foam
 {
 
+//- The value named w, or a FatalIOError with the valid names
+template<class EnumType>
+EnumType enumValue
+(
+    const Enum<EnumType>& names,
+    const word& keyword,
+    const dictionary& dict,
+    const word& w
+)
+{
+    if (!names.found(w))
+    {
+        FatalIOErrorInFunction(dict)
+            << keyword << ' ' << w << ": unknown (valid: "
+            << names.sortedToc() << ")" << exit(FatalIOError);
+    }
+    return names[w];
+}
+
+
 template<class EnumType>
 EnumType readEnum
 (
@@ -38,14 +58,11 @@ EnumType readEnum
     const EnumType deflt
 )
 {
-    const word w = keywords::getOrDefault<word>(dict, keyword, names[deflt]);
-    if (!names.found(w))
-    {
-        FatalIOErrorInFunction(dict)
-            << keyword << ' ' << w << ": unknown (valid: "
-            << names.sortedToc() << ")" << exit(FatalIOError);
-    }
-    return names[w];
+    return enumValue
+    (
+        names, keyword, dict,
+        keywords::getOrDefault<word>(dict, keyword, names[deflt])
+    );
 }
 
 //- The same without a default: the keyword must be given
@@ -57,14 +74,7 @@ EnumType readEnum
     const dictionary& dict
 )
 {
-    const word w = keywords::get<word>(dict, keyword);
-    if (!names.found(w))
-    {
-        FatalIOErrorInFunction(dict)
-            << keyword << ' ' << w << ": unknown (valid: "
-            << names.sortedToc() << ")" << exit(FatalIOError);
-    }
-    return names[w];
+    return enumValue(names, keyword, dict, keywords::get<word>(dict, keyword));
 }
 
 } // End namespace Foam

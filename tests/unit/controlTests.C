@@ -18,6 +18,7 @@ License
 
 #include <gtest/gtest.h>
 #include "minCostAssignment.H"
+#include "testDictionary.H"
 #include "controlModel.H"
 #include "keyFrameControl.H"
 #include "IStringStream.H"
@@ -33,24 +34,11 @@ License
 #include <random>
 
 using namespace Foam;
+using sphUnitTests::dict;
+using sphUnitTests::ioErrorOf;
 
 namespace
 {
-
-dictionary dict(const std::string& text)
-{
-    IStringStream is(text);
-    return dictionary(is);
-}
-
-std::string ioErrorOf(const std::function<void()>& f)
-{
-    FatalIOError.throwExceptions();
-    try { f(); }
-    catch (const Foam::IOerror& e) { return e.message(); }
-    catch (const Foam::error& e) { return e.message(); }
-    return "";
-}
 
 //- A side^3 block of fluid particles (only positions, lengths and ids
 //  are read), spacing apart along each axis, centred on the origin

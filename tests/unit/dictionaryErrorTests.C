@@ -16,6 +16,7 @@ License
 
 #include <gtest/gtest.h>
 #include "sphKernel.H"
+#include "testDictionary.H"
 #include "equationOfState.H"
 #include "viscosityModel.H"
 #include "boundaryModel.H"
@@ -28,31 +29,11 @@ License
 #include <vector>
 
 using namespace Foam;
+using sphUnitTests::dict;
+using sphUnitTests::ioErrorOf;
 
 namespace
 {
-
-//- Message of the IOerror that f throws ("" and a failure if none)
-std::string ioErrorOf(const std::function<void()>& f)
-{
-    try
-    {
-        f();
-    }
-    catch (const IOerror& err)
-    {
-        return err.message();
-    }
-    ADD_FAILURE() << "no Foam::IOerror thrown";
-    return "";
-}
-
-//- Dictionary from "key value; ..." text
-dictionary dict(const char* text)
-{
-    IStringStream is(text);
-    return dictionary(is);
-}
 
 void expectMentions(const std::string& msg, const std::vector<std::string>& words)
 {

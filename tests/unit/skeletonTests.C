@@ -18,6 +18,7 @@ License
 
 #include <gtest/gtest.h>
 #include "skeletonModel.H"
+#include "testDictionary.H"
 #include "skeletonSequence.H"
 #include "skeletonVtkWriter.H"
 #include "targetShape.H"
@@ -34,25 +35,12 @@ License
 #include <unistd.h>
 
 using namespace Foam;
+using sphUnitTests::dict;
+using sphUnitTests::ioErrorOf;
 using constant::mathematical::pi;
 
 namespace
 {
-
-dictionary dict(const std::string& text)
-{
-    IStringStream is(text);
-    return dictionary(is);
-}
-
-//- Message of the IOerror f throws ("" and a failure if none)
-std::string ioErrorOf(const std::function<void()>& f)
-{
-    try { f(); }
-    catch (const IOerror& err) { return err.message(); }
-    ADD_FAILURE() << "no Foam::IOerror thrown";
-    return "";
-}
 
 //- Shapes written once into a temporary triSurface folder
 class skeletonShapes : public ::testing::Test

@@ -22,6 +22,7 @@ License
 
 #include <gtest/gtest.h>
 #include "surfaceCheck.H"
+#include "testDictionary.H"
 #include "targetSurface.H"
 #include "targetShape.H"
 #include "skeletonModel.H"
@@ -41,24 +42,11 @@ License
 #include <unistd.h>
 
 using namespace Foam;
+using sphUnitTests::dict;
+using sphUnitTests::ioErrorOf;
 
 namespace
 {
-
-dictionary dict(const std::string& text)
-{
-    IStringStream is(text);
-    return dictionary(is);
-}
-
-//- Message of the IOerror f throws ("" and a failure if none)
-std::string ioErrorOf(const std::function<void()>& f)
-{
-    try { f(); }
-    catch (const IOerror& err) { return err.message(); }
-    ADD_FAILURE() << "no Foam::IOerror thrown";
-    return "";
-}
 
 struct soup
 {
