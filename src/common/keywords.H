@@ -351,6 +351,8 @@ inline void check
         msg << "unknown keyword '" << key.c_str() << "' in "
             << dict.name().c_str();
         if (best <= close) msg << ": did you mean " << nearest.c_str() << '?';
+        else msg << " (a parameter foamDictionary expanded out of an #include?"
+            << " edit with foamDictionary -disableFunctionEntries)";
         msg << nl << "    valid keywords here: (";
         bool first = true;
         for (const std::string& r : read)
