@@ -43,7 +43,7 @@ Usage
 #include "fvCFD.H"
 #include "sphCloud.H"
 #include "pressureSolver.H"
-#include "clockValue.H"
+#include "progressLine.H"
 #include "safeTimeWrite.H"
 #include "timeCompleteness.H"
 #include "incompleteLatestTimes.H"
@@ -127,9 +127,7 @@ int main(int argc, char *argv[])
     safeTimeWrite::discardUnfinished(args.path());
     if (incomplete.valid()) incomplete->moveAside();
 
-    const clockValue wallStart(true);
-    const scalar tStart = runTime.value();
-    scalar lastProgress = 0;
+    progressLine progress(runTime);
     label step = 0;
 
     Info<< "Starting time loop" << nl << endl;
@@ -163,29 +161,7 @@ int main(int argc, char *argv[])
                 << "  KE = " << cloud.kineticEnergy() << nl;
         }
 
-        // Progress with ETA at write times and every ~10 s of wall time;
-        // stopAt nextWrite/writeNow leave no end time to measure against
-        const scalar wall = wallStart.elapsed();
-        if (runTime.writeTime() || wall - lastProgress > 10)
-        {
-            lastProgress = wall;
-            const scalar span = runTime.endTime().value() - tStart;
-            Info<< "Progress ";
-            if (span > 0 && span < 0.5*VGREAT)
-            {
-                const scalar done =
-                    min(max((runTime.value() - tStart)/span, scalar(0)), scalar(1));
-                Info<< label(100*done) << " %  step " << step << "  elapsed "
-                    << label(wall) << " s  ETA ";
-                if (done > 0) Info<< label(wall*(1 - done)/done) << " s" << nl;
-                else Info<< "unknown" << nl;
-            }
-            else
-            {
-                Info<< "step " << step << "  elapsed " << label(wall)
-                    << " s  (stopping at the next write)" << nl;
-            }
-        }
+        progress.update(step);
 
         regime.check(cloud, solver->soundSpeed(), runTime.timeName());
 
@@ -216,14 +192,14 @@ int main(int argc, char *argv[])
     const label nParticles = cloud.nParticles();
     Info<< nl << "Steps = " << step
         << "  particle-steps/s = "
-        << nParticles*step/max(scalar(wallStart.elapsed()), SMALL)
+        << scalar(nParticles)*step/max(progress.elapsed(), SMALL)
         << "  particles lost = " << cloud.nLost()
         << "  neighbour lists built = " << cloud.nListBuilds()
         << "  mass = " << cloud.totalMass() << nl;
     if (cloud.control().active())
     {
         Info<< "Control: " << cloud.controlSeconds() << " s of the wall time ("
-            << 100*cloud.controlSeconds()/max(scalar(wallStart.elapsed()), SMALL)
+            << 100*cloud.controlSeconds()/max(progress.elapsed(), SMALL)
             << " %)" << nl;
     }
     if (Pstream::parRun())
@@ -239,7 +215,7 @@ int main(int argc, char *argv[])
     }
     solver->summary(Info);
     regime.summary();
-    Info<< "WallTime = " << scalar(wallStart.elapsed()) << " s" << nl;
+    Info<< "WallTime = " << progress.elapsed() << " s" << nl;
 
     runTime.printExecutionTime(Info);
 
