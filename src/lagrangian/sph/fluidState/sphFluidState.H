@@ -27,6 +27,7 @@ Description
 #include "vectorField.H"
 #include "labelList.H"
 #include "DynamicList.H"
+#include "SubField.H"
 #include "HashTable.H"
 #include "neighbourList.H"
 #include "haloExchange.H"
@@ -125,10 +126,34 @@ public:
 
     label nGhosts() const { return ghostShift.size(); }
 
+    // The field registry: the per-particle fields listed once. Every pass
+    // over all of them (resize, copy, permute, migrate, ghosts) and the
+    // cloud's particle read/write go through these
+
+        //- f(U, a, rho, p, h, m, id): what an sphParticle stores besides
+        //  its position, in its order (sphParticle::withFields)
+        template<class F>
+        void withParticleFields(const F& f) { f(U, a, rho, p, h, m, id); }
+        template<class F>
+        void withParticleFields(const F& f) const { f(U, a, rho, p, h, m, id); }
+
+        //- f(x, the particle fields, omega): every field a ghost holds
+        template<class F>
+        void withFields(const F& f)
+        {
+            withParticleFields([&](auto&... pf) { f(x, pf..., omega); });
+        }
+        template<class F>
+        void withFields(const F& f) const
+        {
+            withParticleFields([&](const auto&... pf) { f(x, pf..., omega); });
+        }
+
+    //- n particles, every field zero (omega, a model's, left empty)
     void setSize(const label n)
     {
-        x.setSize(n); U.setSize(n); a.setSize(n, Zero); rho.setSize(n);
-        p.setSize(n, Zero); h.setSize(n); m.setSize(n); id.setSize(n);
+        x.setSize(n, Zero);
+        withParticleFields([n](auto&... f) { (f.setSize(n, Zero), ...); });
         nFluid = n;
         ghostSource.clear();
         ghostShift.clear();
@@ -141,10 +166,31 @@ public:
     template<class Visit>
     void forEachField(const Visit& visit)
     {
-        visit(x); visit(U); visit(a); visit(rho); visit(p); visit(h);
-        visit(m); visit(id); visit(omega);
+        withFields([&](auto&... f) { (visit(f), ...); });
         for (const word& name : carried.sortedToc()) visit(carried[name]);
         visit(cell);
+    }
+
+    //- The fluid particles of s (not its ghosts), every field in use
+    void copyFluid(const sphFluidState& s)
+    {
+        const label n = s.size();
+        nFluid = n;
+        const auto part = [n](auto& f, const auto& g)
+        {
+            using T = typename std::decay_t<decltype(g)>::value_type;
+            if (g.size() >= n) f = SubList<T>(g, n); else f.clear();
+        };
+        withFields([&](auto&... f)
+        {
+            s.withFields([&](const auto&... g) { (part(f, g), ...); });
+        });
+        cell = s.cell.size() == n ? s.cell : labelList();
+        carried.clear();
+        forAllConstIters(s.carried, iter)
+        {
+            carried.set(iter.key(), scalarField(SubField<scalar>(iter.val(), n)));
+        }
     }
 
     //- The fluid particles alone: every per-particle array cut to nFluid
@@ -186,10 +232,11 @@ public:
     void refreshGhosts()
     {
         if (!nGhosts() && !halo.active()) return;
-        auto local = [this](auto& f) { toLocalGhosts(f); };
-        local(x); local(U); local(a); local(rho); local(p); local(h);
-        local(m); local(id); local(omega);
-        halo.exchange(nFluid, nFluid + nGhosts(), x, U, a, rho, p, h, m, id, omega);
+        withFields([this](auto&... f)
+        {
+            (toLocalGhosts(f), ...);
+            halo.exchange(nFluid, nFluid + nGhosts(), f...);
+        });
         // Both kinds arrive unshifted
         for (label k = 0; k < nGhosts(); ++k) x[nFluid + k] += ghostShift[k];
         // Not the carried fields: a solver's own state, read per particle
@@ -216,14 +263,8 @@ public:
             #pragma omp parallel for schedule(static)
             for (label k = 0; k < n; ++k) f[k] = old[order[k]];
         };
-        reorder(x); reorder(U); reorder(a); reorder(rho);
-        reorder(p); reorder(h); reorder(m); reorder(id);
-        if (omega.size() == order.size()) reorder(omega);
-        if (cell.size() == order.size()) reorder(cell);
-        for (scalarField& f : carried)
-        {
-            if (f.size() == order.size()) reorder(f);
-        }
+        // Every field in use (a model's own empty ones are skipped)
+        forEachField([&](auto& f) { if (f.size() == order.size()) reorder(f); });
         xListed.clear();
         hListed.clear();
     }

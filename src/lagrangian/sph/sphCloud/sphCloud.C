@@ -10,6 +10,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "densitySum.H"
+#include "densityRate.H"
+#include "motion.H"
 #include "keywords.H"
 #include "readEnum.H"
 #include "wallSampler.H"
@@ -19,14 +22,6 @@ namespace Foam
 {
     defineTemplateTypeNameAndDebug(Cloud<sphParticle>, 0);
 }
-
-const Foam::Enum<Foam::sphCloud::pressureGradientForm>
-Foam::sphCloud::pressureGradientNames
-({
-    { pressureGradientForm::monaghan, "monaghan" },
-    { pressureGradientForm::mueller2003, "mueller2003" },
-});
-
 
 const Foam::Enum<Foam::sphCloud::densityForm>
 Foam::sphCloud::densityNames
@@ -64,11 +59,10 @@ Foam::sphCloud::sphCloud
     fresh_(false),
     domain_(mesh.bounds()),
     wallMesh_(mesh),
-    halo_(wallMesh_()),
-    procHalo_(mesh, [this](const point& p) { return findCell(p); }),
+    neighbourhood_(mesh, wallMesh_()),
     pressureGradient_
     (
-        readEnum(pressureGradientNames, "pressureGradient", dict_, pressureGradientForm::monaghan
+        readEnum(sphPasses::pressureGradientNames, "pressureGradient", dict_, pressureGradientForm::monaghan
         )
     ),
     density_
@@ -83,13 +77,11 @@ Foam::sphCloud::sphCloud
         )
     ),
     shifting_(shiftingModel::New(keywords::optionalDict(dict_, "shifting"))),
-    neighbourSkin_(0),
     eulerianOutput_(keywords::getOrDefault<bool>(dict_, "eulerianOutput", false)),
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
     writeWalls_(keywords::getOrDefault<bool>(dict_, "writeWalls", true)),
-    nListBuilds_(0),
     controlSeconds_(0)
 {
     if (densityDiffusion_->active() && density_ != densityForm::continuity)
@@ -134,7 +126,7 @@ Foam::sphCloud::sphCloud
     viscosity_ = viscosityModel::NewList(keywords::optionalDict(dict_, "viscosity"));
     for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
     boundary_ = boundaryModel::New(keywords::subDict(dict_, "boundary"), wallMesh_());
-    boundary_->setPeriodic(halo_);
+    boundary_->setPeriodic(neighbourhood_.periodic());
     if (boundary_->noSlip() && !viscous_.laminar())
     {
         FatalIOErrorInFunction(keywords::subDict(dict_, "boundary"))
@@ -145,7 +137,7 @@ Foam::sphCloud::sphCloud
     }
     smoothingLength_ = smoothingLengthModel::New(keywords::subDict(dict_, "smoothingLength"));
     control_ = controlModel::New(dict_, mesh.time().globalPath()/mesh.time().constant()/"triSurface");
-    if (control_->active() && halo_.active())
+    if (control_->active() && neighbourhood_.periodic().active())
     {
         FatalIOErrorInFunction(dict_)
             << "control " << control_->type() << " with cyclic patches: the"
@@ -302,7 +294,7 @@ void Foam::sphCloud::checkLengths(const scalar dx) const
     // The kernel support must fit in the tank, and the mean h/dx lie where
     // a kernel has neighbours but no runaway cost (sphInit's hByDx range,
     // widened for adapted lengths)
-    const scalar hMean = meanH(), hMax = maxH();
+    const scalar hMean = sphNeighbourhood::meanH(state_), hMax = sphNeighbourhood::maxH(state_);
     scalar extent = VGREAT;
     for (direction d = 0; d < 3; ++d)
     {
@@ -364,13 +356,10 @@ void Foam::sphCloud::readState()
     for (const sphParticle& p : *this)
     {
         state_.x[i] = p.position();
-        state_.U[i] = p.U();
-        state_.a[i] = p.a();
-        state_.rho[i] = p.rho();
-        state_.p[i] = p.p();
-        state_.h[i] = p.h();
-        state_.m[i] = p.mass();
-        state_.id[i] = p.origId();
+        state_.withParticleFields([&](auto&... f)
+        {
+            p.withFields([&](const auto&... pf) { ((f[i] = pf), ...); });
+        });
         if (state_.emptyDir >= 0)
         {
             state_.x[i][state_.emptyDir] = state_.midPlane;
@@ -382,220 +371,24 @@ void Foam::sphCloud::readState()
 
 void Foam::sphCloud::defaultNeighbourSkin(const scalar skin)
 {
-    neighbourSkin_ = keywords::getOrDefault<scalar>(dict_, "neighbourSkin", skin);
-    if (neighbourSkin_ < 0 || neighbourSkin_ > 1)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "neighbourSkin " << neighbourSkin_ << ": give a fraction of the"
-            << " kernel support in [0, 1] (default 0.1 with wcsph, 0 with"
-            << " dfsph and iisph)" << exit(FatalIOError);
-    }
-    state_.listKappa = sphKernel::kappa*(1 + neighbourSkin_);
+    neighbourhood_.setSkin(dict_, skin, state_);
 }
 
 
-Foam::scalar Foam::sphCloud::meanH() const
+Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
+(
+    const bool pairGradients,
+    const bool walls,
+    const std::function<bool(label)>& select,
+    scalarField* dRhodh
+)
 {
-    const label n = returnReduce(state_.size(), sumOp<label>());
-    return returnReduce(sum(SubList<scalar>(state_.h, state_.size())), sumOp<scalar>())/max(n, 1);
-}
-
-
-Foam::scalar Foam::sphCloud::maxH() const
-{
-    return returnReduce(max(SubList<scalar>(state_.h, state_.size())), maxOp<scalar>());
-}
-
-
-void Foam::sphCloud::updateNeighbours(const bool force)
-{
-    sphFluidState& s = state_;
-    bool valid = !force && s.xListed.size() == s.size() && s.hListed.size() == s.size();
-    if (valid)
-    {
-        // A pair listed within (1 + skin) kappa h_ij0 is still complete
-        // while 2 max|dx| + kappa max(h - h0) <= skin kappa min(h0): the
-        // pair moved at most 2 max|dx| closer and its support grew at most
-        // kappa max(h - h0). Shorter h only shrinks the supports.
-        const label n = s.size();
-        scalar move2 = 0, grow = 0;
-        scalar h0 = s.hb.size() ? min(s.hb) : VGREAT;
-        #pragma omp parallel for schedule(static) reduction(max:move2, grow) reduction(min:h0)
-        for (label i = 0; i < n; ++i)
-        {
-            move2 = max(move2, magSqr(s.x[i] - s.xListed[i]));
-            grow = max(grow, s.h[i] - s.hListed[i]);
-            h0 = min(h0, s.hListed[i]);
-        }
-        const scalar kappa = sphKernel::kappa;
-        valid = 2*Foam::sqrt(move2) + kappa*grow <= neighbourSkin_*kappa*h0;
-    }
-    // Every processor builds together: the halo's messages are collective
-    if (Pstream::parRun()) reduce(valid, andOp<bool>());
-    if (valid)
-    {
-        // The ghosts follow their particles
-        s.refreshGhosts();
-        return;
-    }
-
-    // Particles that crossed a cyclic plane re-enter through its partner;
-    // those that left this processor's cells move to their new processor
-    s.dropGhosts();
-    halo_.wrap(s.x);
-    procHalo_.migrate(s);
-    const label n = s.size();
-
-    // Cells sized for the mean support: a short kernel scans few cells, a
-    // long one as many as it needs (cellGrid)
-    grid_.reset(domain_, s.listKappa*meanH(), mesh_.solutionD());
-    s.permute(grid_.sort(s.x));
-    grid_.pairs(s.x, s.h, s.listKappa, s.fluidNbr);
-    if (halo_.active() || procHalo_.active())
-    {
-        addGhosts();
-    }
-    if (boundary_->active())
-    {
-        boundary_->findNeighbours(s);
-    }
-    // The particles' own (ghosts follow them)
-    s.xListed = SubField<point>(s.x, n);
-    s.hListed = SubField<scalar>(s.h, n);
-    ++nListBuilds_;
-}
-
-
-void Foam::sphCloud::addGhosts()
-{
-    sphFluidState& s = state_;
-    const label n = s.size();
-    const scalar reach = s.listKappa*maxH();
-    labelList source;
-    vectorField shift;
-    halo_.images(SubList<point>(s.x, n), reach, source, shift);
-
-    // Other processors' particles within reach of these (a wall model
-    // that extrapolates the fluid to its particles reads farther)
-    labelListList send;
-    labelList recvStart;
-    pointField xRecv;
-    vectorField shiftRecv;
-    if (procHalo_.active())
-    {
-        procHalo_.refer
+    return
+        sphPasses::densitySum
         (
-            s, source, shift, boundary_->haloLayers()*reach,
-            send, recvStart, xRecv, shiftRecv
+            state_, *W_, *boundary_, smoothingLength_->conservative(),
+            pairGradients, walls, select, dRhodh
         );
-    }
-    const label nLocal = source.size(), ng = nLocal + xRecv.size();
-    if (!ng && !procHalo_.active()) return;
-
-    // Ghosts in the cell order of their own grid, so the search streams
-    pointField xg(ng);
-    forAll(source, k) xg[k] = s.x[source[k]] + shift[k];
-    forAll(xRecv, k) xg[nLocal + k] = xRecv[k];
-    labelList order;
-    const scalar support = s.listKappa*meanH();
-    if (ng)
-    {
-        ghostGrid_.reset(boundBox(xg, false), support, mesh_.solutionD());
-        order = ghostGrid_.sort(xg);
-    }
-    labelList ghostSource(ng), recvSlot(xRecv.size());
-    vectorField ghostShift(ng);
-    forAll(order, k)
-    {
-        const label c = order[k];
-        ghostSource[k] = c < nLocal ? source[c] : -1;
-        ghostShift[k] = c < nLocal ? shift[c] : shiftRecv[c - nLocal];
-        if (c >= nLocal) recvSlot[c - nLocal] = k;
-    }
-    s.halo.set(std::move(send), std::move(recvStart), std::move(recvSlot));
-    s.setGhosts(std::move(ghostSource), std::move(ghostShift));
-    if (!ng) return;
-
-    // Pairs from each particle to the ghosts, within kappa max(h_i, h_j)
-    // like the fluid's own
-    neighbourList toGhosts;
-    ghostGrid_.neighbours
-    (
-        pointField(SubList<point>(s.x, n)), scalarField(SubList<scalar>(s.h, n)),
-        pointField(SubList<point>(s.x, ng, n)),
-        scalarField(SubList<scalar>(s.h, ng, n)),
-        s.listKappa, false, toGhosts
-    );
-    cellGrid::append(s.fluidNbr, toGhosts, n);
-}
-
-
-template<bool Own, bool Derivative>
-Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
-(
-    const bool pairGradients,
-    const bool walls,
-    const std::function<bool(label)>& select,
-    scalarField* dRhodh
-)
-{
-    const sphFluidState& s = state_;
-    const sphKernelTable& W = *W_;
-    const label n = s.size();
-    if (pairGradients) state_.gradW.setSize(s.fluidNbr.nPairs());
-    DynamicList<scalar>& gradW = state_.gradW;
-    if (Derivative) dRhodh->setSize(n, Zero);
-
-    tmp<scalarField> trho(new scalarField(s.size(), Zero));
-    scalarField& rho = trho.ref();
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (label i = 0; i < n; ++i)
-    {
-        if (select && !select(i)) continue;
-        const scalar hi = s.h[i];
-        scalar sum = s.m[i]*W.W(0, hi);
-        scalar dsum = Derivative ? s.m[i]*W.dWdh(0, hi) : 0;
-        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
-        {
-            const label j = s.fluidNbr[k];
-            const scalar r = mag(s.x[i] - s.x[j]);
-            const scalar hj = Own ? hi : s.h[j];
-            sum += s.m[j]*W.W(r, hi, hj);
-            if (Derivative) dsum += s.m[j]*W.dWdh(r, hi);
-            if (pairGradients)
-            {
-                gradW[k] = r > VSMALL ? W.dWdr(r, hi, hj)/r : 0;
-            }
-        }
-        rho[i] = sum;
-        if (Derivative) (*dRhodh)[i] = dsum;
-    }
-    if (walls && boundary_->active())
-    {
-        boundary_->addDensity(state_, W, rho);
-    }
-    return trho;
-}
-
-
-Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
-(
-    const bool pairGradients,
-    const bool walls,
-    const std::function<bool(label)>& select,
-    scalarField* dRhodh
-)
-{
-    // Compile-time forms: the plain sum stays as lean as it can be. The
-    // conservative form gathers with the particle's own h
-    if (smoothingLength_->conservative())
-    {
-        return
-            dRhodh
-          ? densitySum<true, true>(pairGradients, walls, select, dRhodh)
-          : densitySum<true, false>(pairGradients, walls, select, dRhodh);
-    }
-    return densitySum<false, false>(pairGradients, walls, select, dRhodh);
 }
 
 
@@ -618,133 +411,18 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity
 }
 
 
-template
-<
-    Foam::sphCloud::pressureGradientForm P,
-    bool Artificial,
-    bool Laminar,
-    bool GradH,
-    bool Pressure
->
 void Foam::sphCloud::addPairAccelerations
 (
     const viscousCoeffs& v,
+    const bool pressure,
     vectorField& a
 ) const
 {
-    const sphFluidState& s = state_;
-    const sphKernelTable& W = *W_;
-    const label n = s.size();
-    const scalar c0 = soundSpeed_;
-
-    // Per-particle factors once rather than a division per pair; grad-h
-    // divides p/rho^2 by Omega
-    const scalarField invRho(1/s.rho);
-    const scalarField pOverRho2
+    sphPasses::pairForces
     (
-        GradH ? s.p*sqr(invRho)/s.omega : s.p*sqr(invRho)
+        state_, *W_, v, soundSpeed_, pressureGradient_,
+        smoothingLength_->conservative(), pressure, a
     );
-
-    // Dynamic: pair counts vary (free surface, walls), blocks of 256 keep
-    // the two threads even at negligible scheduling cost
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (label i = 0; i < n; ++i)
-    {
-        const point xi = s.x[i];
-        const vector Ui = s.U[i];
-        vector ai(Zero);
-        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
-        {
-            const label j = s.fluidNbr[k];
-            const vector rij = xi - s.x[j];
-
-            // (dW/dr)/r: the pair's symmetrised one; with grad-h W(h_i)'s
-            // (stored) and W(h_j)'s in the pressure term, their mean in
-            // the viscous terms
-            scalar g = s.gradW[k];
-            if constexpr (GradH)
-            {
-                const scalar r = mag(rij);
-                const scalar gj = r > VSMALL ? W.dWdr(r, s.h[j])/r : 0;
-                if (Pressure) ai -= s.m[j]*(pOverRho2[i]*g + pOverRho2[j]*gj)*rij;
-                g = 0.5*(g + gj);
-            }
-
-            // Factor of -m_j grad W_ij: pressure (monaghan conserves
-            // momentum; mueller2003 is the seed's eq. 2.14 over rho_i)
-            scalar f =
-                GradH || !Pressure ? 0
-              : P == pressureGradientForm::monaghan
-              ? pOverRho2[i] + pOverRho2[j]
-              : 0.5*(s.p[i] + s.p[j])*invRho[i]*invRho[j];
-
-            if (Artificial || Laminar)
-            {
-                const scalar r2 = magSqr(rij);
-                const scalar hij = 0.5*(s.h[i] + s.h[j]);
-                const vector vij = Ui - s.U[j];
-                if (Artificial)
-                {
-                    f += v.Pi(c0, vij & rij, r2, hij, 0.5*(s.rho[i] + s.rho[j]));
-                }
-                if (Laminar)
-                {
-                    ai +=
-                        s.m[j]
-                       *v.laminarFactor(r2, hij, g, invRho[i] + invRho[j])
-                       *vij;
-                }
-            }
-            ai -= s.m[j]*f*g*rij;
-        }
-        a[i] += ai;
-    }
-}
-
-
-template<Foam::sphCloud::pressureGradientForm P, bool GradH, bool Pressure>
-void Foam::sphCloud::addPairAccelerations
-(
-    const viscousCoeffs& v,
-    vectorField& a
-) const
-{
-    if (v.artificial())
-    {
-        v.laminar()
-      ? addPairAccelerations<P, true, true, GradH, Pressure>(v, a)
-      : addPairAccelerations<P, true, false, GradH, Pressure>(v, a);
-    }
-    else if (v.laminar())
-    {
-        addPairAccelerations<P, false, true, GradH, Pressure>(v, a);
-    }
-    else if (Pressure)
-    {
-        addPairAccelerations<P, false, false, GradH, Pressure>(v, a);
-    }
-}
-
-
-template<bool Pressure>
-void Foam::sphCloud::addPairAccelerations
-(
-    const viscousCoeffs& v,
-    vectorField& a
-) const
-{
-    if (smoothingLength_->conservative())
-    {
-        addPairAccelerations<pressureGradientForm::monaghan, true, Pressure>(v, a);
-    }
-    else if (pressureGradient_ == pressureGradientForm::monaghan)
-    {
-        addPairAccelerations<pressureGradientForm::monaghan, false, Pressure>(v, a);
-    }
-    else
-    {
-        addPairAccelerations<pressureGradientForm::mueller2003, false, Pressure>(v, a);
-    }
 }
 
 
@@ -808,7 +486,7 @@ void Foam::sphCloud::prepareAccelerations()
     if (control_->active())
     {
         // The density weight of the control lengths, on the current lists
-        timedControl([&]{ control_->adaptLengths(state_, *W_, grid_); });
+        timedControl([&]{ control_->adaptLengths(state_, *W_, neighbourhood_.grid()); });
     }
 }
 
@@ -830,7 +508,7 @@ void Foam::sphCloud::accelerations(const bool pressure)
     state_.a = g_;
     if (pressure)
     {
-        addPairAccelerations<true>(viscous_, state_.a);
+        addPairAccelerations(viscous_, true, state_.a);
         if (boundary_->active())
         {
             boundary_->addAcceleration(state_, *W_, state_.a);
@@ -838,7 +516,7 @@ void Foam::sphCloud::accelerations(const bool pressure)
     }
     else
     {
-        addPairAccelerations<false>(viscous_, state_.a);
+        addPairAccelerations(viscous_, false, state_.a);
     }
     if (boundary_->active())
     {
@@ -850,7 +528,7 @@ void Foam::sphCloud::accelerations(const bool pressure)
      && control_->form() == controlModel::interpretation::force
     )
     {
-        timedControl([&]{ control_->addAccelerations(state_, *W_, grid_, rho0_); });
+        timedControl([&]{ control_->addAccelerations(state_, *W_, neighbourhood_.grid(), rho0_); });
     }
     if (control_->active())
     {
@@ -870,7 +548,7 @@ void Foam::sphCloud::pressureAccelerations(vectorField& a)
     a.setSize(state_.size());
     a = Zero;
     // No viscous coefficients: the pair pass sums the pressure term alone
-    addPairAccelerations<true>(viscousCoeffs(), a);
+    addPairAccelerations(viscousCoeffs(), true, a);
     if (boundary_->active())
     {
         boundary_->addAcceleration(state_, *W_, a);
@@ -884,33 +562,14 @@ void Foam::sphCloud::pressureAccelerations(vectorField& a)
 
 void Foam::sphCloud::kick(const scalar dt)
 {
-    const label n = state_.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i) state_.U[i] += dt*state_.a[i];
+    sphPasses::kick(state_, dt);
 }
 
 
 void Foam::sphCloud::densityRate(scalarField& drhodt)
 {
     state_.refreshGhosts();
-    const sphFluidState& s = state_;
-    const label n = s.size();
-    drhodt.setSize(n);
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        scalar sum = 0;
-        for (label k = s.fluidNbr.begin(i); k < s.fluidNbr.end(i); ++k)
-        {
-            const label j = s.fluidNbr[k];
-            sum += s.m[j]*s.gradW[k]*((s.U[i] - s.U[j]) & (s.x[i] - s.x[j]));
-        }
-        drhodt[i] = sum;
-    }
-    if (boundary_->active())
-    {
-        boundary_->addDensityRate(state_, *W_, drhodt);
-    }
+    sphPasses::densityRate(state_, *W_, *boundary_, drhodt);
 }
 
 
@@ -937,15 +596,7 @@ void Foam::sphCloud::drift(const scalar dt)
         integrateDensity(dt);
     }
 
-    const label n = state_.size();
-    const wallReflection& walls = *walls_;
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        point xNew = state_.x[i] + dt*state_.U[i];
-        walls.constrain(state_.x[i], xNew, state_.U[i]);
-        state_.x[i] = xNew;
-    }
+    sphPasses::drift(state_, *walls_, dt);
 }
 
 
@@ -958,7 +609,7 @@ void Foam::sphCloud::finishStep(const scalar dt, const scalar lastKick)
     )
     {
         // The step's last prepareAccelerations moved the control to t
-        timedControl([&]{ control_->constrainVelocities(state_, *W_, grid_, lastKick, g_); });
+        timedControl([&]{ control_->constrainVelocities(state_, *W_, neighbourhood_.grid(), lastKick, g_); });
         if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }
 
@@ -980,16 +631,7 @@ void Foam::sphCloud::shift(const scalar dt)
     // wall is reflected like a drift
     vectorField dr;
     shifting_->shifts(state_, *W_, dt, rho0_, boundary_->active(), dr);
-    vectorField U(state_.U);
-    const wallReflection& walls = *walls_;
-    const label n = state_.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        point xNew = state_.x[i] + dr[i];
-        walls.constrain(state_.x[i], xNew, U[i]);
-        state_.x[i] = xNew;
-    }
+    sphPasses::displace(state_, *walls_, dr);
 }
 
 

@@ -52,7 +52,8 @@ SourceFiles
 #include "fvMesh.H"
 #include "Enum.H"
 #include "sphFluidState.H"
-#include "cellGrid.H"
+#include "sphNeighbourhood.H"
+#include "pairForces.H"
 #include "sphKernel.H"
 #include "sphKernelTable.H"
 #include "equationOfState.H"
@@ -64,12 +65,8 @@ SourceFiles
 #include "controlModel.H"
 #include "clockValue.H"
 #include "wallReflection.H"
-#include "periodicHalo.H"
-#include "processorHalo.H"
 #include "wallMesh.H"
 #include "wallCloudWriter.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
 
 namespace Foam
 {
@@ -80,9 +77,7 @@ class sphCloud
 {
 public:
 
-    //- Symmetric pressure-gradient forms
-    enum class pressureGradientForm { monaghan, mueller2003 };
-    static const Enum<pressureGradientForm> pressureGradientNames;
+    using pressureGradientForm = sphPasses::pressureGradientForm;
 
     //- Density from the kernel sum of positions, or integrated from the
     //  continuity equation (full density at a free surface)
@@ -105,21 +100,14 @@ private:
     bool fresh_;
 
     sphFluidState state_;
-    boundBox domain_;
-    cellGrid grid_;
+    const boundBox domain_;
 
     //- The whole case's mesh (parallel: the undecomposed one), for the
     //  walls and the cyclic planes
     wallMesh wallMesh_;
 
-    //- Cyclic patches: the fluid's periodic images (ghosts)
-    periodicHalo halo_;
-
-    //- Parallel: migration and the other processors' particles (ghosts)
-    processorHalo procHalo_;
-
-    //- The grid of all ghosts
-    cellGrid ghostGrid_;
+    //- Grid, Verlet lists, ghosts and migration
+    sphNeighbourhood neighbourhood_;
 
     autoPtr<sphKernel> kernel_;
     autoPtr<sphKernelTable> W_;
@@ -132,10 +120,6 @@ private:
     autoPtr<controlModel> control_;
     autoPtr<wallReflection> walls_;
 
-    //- Cell search with face planes (cheap, exact for convex cells); the
-    //  mesh's tet-based tree is the fallback
-    mutable autoPtr<indexedOctree<treeDataCell>> cellTree_;
-
     pressureGradientForm pressureGradient_;
     densityForm density_;
 
@@ -145,11 +129,6 @@ private:
     //- Particle shifting at the end of each step (`none` by default)
     autoPtr<shiftingModel> shifting_;
 
-    //- Verlet skin: the neighbour lists reach (1 + skin) times the kernel
-    //  support and are rebuilt only when motion and growth of h could have
-    //  used the skin up. `neighbourSkin 0.1;` (default with wcsph; the
-    //  implicit solvers' default is 0; 0 rebuilds every step)
-    scalar neighbourSkin_;
     bool eulerianOutput_;
 
     //- Optional settling (dynamic relaxation): velocities decay with time
@@ -166,9 +145,6 @@ private:
     //  default true), through wallCloud_, placed at the first write
     bool writeWalls_;
     mutable autoPtr<wallCloudWriter> wallCloud_;
-
-    //- Times the neighbour lists were built
-    label nListBuilds_;
 
     //- Wall seconds spent in the control model (its cost, printed)
     scalar controlSeconds_;
@@ -198,39 +174,22 @@ private:
         //  [0.25, 8] for fluid spacing dx; FatalIOError naming h otherwise
         void checkLengths(const scalar dx) const;
 
-        //- Cell sort, fluid and wall neighbour lists, when forced or when a
-        //  particle has moved half the skin since they were built
-        void updateNeighbours(const bool force = false);
+        //- The neighbour lists, rebuilt when forced or when the skin may
+        //  be used up
+        void updateNeighbours(const bool force = false)
+        {
+            neighbourhood_.update(state_, *boundary_, force);
+        }
 
-        //- The fluid's periodic images and other processors' particles
-        //  within reach as ghosts, and each particle's ghost neighbours
-        //  after its own (at a list build)
-        void addGhosts();
-
-        //- Global mean and max of h over the fluid (all processors)
-        scalar meanH() const;
-        scalar maxH() const;
-
-        //- Sum_j m_j W_ij (+ walls) into a new field, where select(i)
-        //  holds (empty: everywhere; elsewhere 0); with pairGradients also
-        //  the per-pair (dW/dr)/r the force loops reuse
+        //- Sum_j m_j W_ij (+ walls, when walls) into a new field, where
+        //  select(i) holds; with pairGradients also the per-pair (dW/dr)/r
+        //  the force passes reuse (sphPasses::densitySum)
         tmp<scalarField> densitySum
         (
             const bool pairGradients,
             const bool walls,
             const std::function<bool(label)>& select = nullptr,
             scalarField* dRhodh = nullptr
-        );
-
-        //- Its forms: Own, each particle's own h (gradH); Derivative,
-        //  also sum_j m_j dW(r_ij, h_i)/dh_i into dRhodh
-        template<bool Own, bool Derivative>
-        tmp<scalarField> densitySum
-        (
-            const bool pairGradients,
-            const bool walls,
-            const std::function<bool(label)>& select,
-            scalarField* dRhodh
         );
 
         //- Pair kernel gradients and, for summation, the density
@@ -249,27 +208,14 @@ private:
         //  density diffusion)
         void integrateDensity(const scalar dt);
 
-        //- Cell containing p, -1 if outside the mesh
-        label findCell(const point& p) const;
-
-        //- Pressure and every viscosity model in one pass over the fluid
-        //  pairs, added to a; compile-time switches keep unselected terms
-        //  out of it. GradH: the conservative variable-h pressure force
-        //  (gradH.H); Pressure false: the non-pressure terms only
-        template
-        <
-            pressureGradientForm P, bool Artificial, bool Laminar, bool GradH,
-            bool Pressure
-        >
-        void addPairAccelerations(const viscousCoeffs& v, vectorField& a) const;
-
-        //- The instantiation for the selected models
-        template<pressureGradientForm P, bool GradH, bool Pressure>
-        void addPairAccelerations(const viscousCoeffs& v, vectorField& a) const;
-
-        //- ... for the selected pressure form
-        template<bool Pressure>
-        void addPairAccelerations(const viscousCoeffs& v, vectorField& a) const;
+        //- a += the pair pass's terms: every viscosity model in v and,
+        //  with pressure, the pressure term (sphPasses::pairForces)
+        void addPairAccelerations
+        (
+            const viscousCoeffs& v,
+            const bool pressure,
+            vectorField& a
+        ) const;
 
 public:
 
@@ -310,7 +256,7 @@ public:
         const controlModel& control() const { return *control_; }
         label nDim() const { return state_.nDim; }
         label nLost() const { return returnReduce(nLost_, sumOp<label>()); }
-        label nListBuilds() const { return nListBuilds_; }
+        label nListBuilds() const { return neighbourhood_.nBuilds(); }
         scalar controlSeconds() const { return controlSeconds_; }
 
 
@@ -323,7 +269,7 @@ public:
         //  solver's default; before the first lists are built)
         void defaultNeighbourSkin(const scalar skin);
 
-        scalar neighbourSkin() const { return neighbourSkin_; }
+        scalar neighbourSkin() const { return neighbourhood_.skin(); }
 
         //- A restart: neighbour lists and pair gradients at the state read
         void resume();
@@ -403,7 +349,7 @@ public:
         //- Parallel: ghosts from other processors here, values sent per
         //  exchange (all processors), particles migrated so far
         label nHalo() const { return returnReduce(state_.halo.nReceived(), sumOp<label>()); }
-        label nMigrated() const { return returnReduce(procHalo_.nMigrated(), sumOp<label>()); }
+        label nMigrated() const { return neighbourhood_.nMigrated(); }
         double haloBytes() const { return returnReduce(state_.halo.bytesSent(), sumOp<double>()); }
         label haloExchanges() const { return state_.halo.nExchanges(); }
 

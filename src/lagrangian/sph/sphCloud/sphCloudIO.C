@@ -11,31 +11,9 @@ License
 
 #include "sphCloud.H"
 #include "volFields.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
 #include "tetIndices.H"
 #include "passiveParticleCloud.H"
 #include "Map.H"
-
-Foam::label Foam::sphCloud::findCell(const point& p) const
-{
-    if (!cellTree_.valid())
-    {
-        treeBoundBox bb(mesh_.points());
-        bb.inflate(1e-6);
-        cellTree_.reset
-        (
-            new indexedOctree<treeDataCell>
-            (
-                treeDataCell(true, mesh_, polyMesh::FACE_PLANES),
-                bb, 8, 10, 5.0
-            )
-        );
-    }
-    const label celli = cellTree_->findInside(p);
-    return celli >= 0 ? celli : mesh_.cellTree().findInside(p);
-}
-
 
 void Foam::sphCloud::storeParticles()
 {
@@ -48,35 +26,17 @@ void Foam::sphCloud::storeParticles()
     // particles that left this processor's cells since the last list
     // build to the processor that writes them, leaving the state as it is
     sphFluidState out;
-    {
-        const sphFluidState& s = state_;
-        const label n = s.size();
-        out.nFluid = n;
-        out.x = SubField<point>(s.x, n);
-        out.U = SubField<vector>(s.U, n);
-        out.a = SubField<vector>(s.a, n);
-        out.rho = SubField<scalar>(s.rho, n);
-        out.p = SubField<scalar>(s.p, n);
-        out.h = SubField<scalar>(s.h, n);
-        out.m = SubField<scalar>(s.m, n);
-        out.id = SubList<label>(s.id, n);
-        if (s.cell.size() == n) out.cell = s.cell;
-        forAllConstIters(s.carried, iter)
-        {
-            out.carried.set(iter.key(), scalarField(SubField<scalar>(iter.val(), n)));
-        }
-    }
+    out.copyFluid(state_);
     // A particle past a cyclic plane (since the last list build) is
     // written where it re-enters
-    halo_.wrap(out.x);
-    procHalo_.migrate(out);
+    neighbourhood_.place(out);
     const sphFluidState& s = out;
     const label n = s.size();
     const pointField& x = s.x;
 
     // Cell, tet and barycentric coordinates of every particle, found in
     // parallel; the lazily built searches and addressing come first
-    if (n) findCell(x[0]);
+    if (n) neighbourhood_.findCell(x[0]);
     (void)mesh_.cellTree();
     (void)mesh_.tetBasePtIs();
     (void)mesh_.cells();
@@ -85,7 +45,7 @@ void Foam::sphCloud::storeParticles()
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        celli[i] = s.cell.size() == n ? s.cell[i] : findCell(x[i]);
+        celli[i] = s.cell.size() == n ? s.cell[i] : neighbourhood_.findCell(x[i]);
         if (celli[i] >= 0)
         {
             mesh_.findTetFacePt(celli[i], x[i], tetFacei[i], tetPti[i]);
@@ -113,13 +73,10 @@ void Foam::sphCloud::storeParticles()
             tetFacei[i] >= 0
           ? new sphParticle(mesh_, coords[i], celli[i], tetFacei[i], tetPti[i])
           : new sphParticle(mesh_, x[i], celli[i]);
-        p->U() = s.U[i];
-        p->a() = s.a[i];
-        p->rho() = s.rho[i];
-        p->p() = s.p[i];
-        p->h() = s.h[i];
-        p->mass() = s.m[i];
-        p->origId() = s.id[i];
+        s.withParticleFields([&](const auto&... f)
+        {
+            p->withFields([&](auto&... pf) { ((pf = f[i]), ...); });
+        });
         addParticle(p);
     }
     storedCarried_.clear();
@@ -241,7 +198,7 @@ void Foam::sphCloud::writeEulerian() const
     const sphKernelTable& W = *W_;
     // The particles have moved less than the lists' skin since the sort
     // (h over all processors: one may own no particles)
-    const scalar reach = s.listKappa*maxH();
+    const scalar reach = s.listKappa*sphNeighbourhood::maxH(s);
     #pragma omp parallel for schedule(static)
     for (label celli = 0; celli < mesh_.nCells(); ++celli)
     {
@@ -255,12 +212,8 @@ void Foam::sphCloud::writeEulerian() const
             Uc += w*s.U[j];
             pc += w*s.p[j];
         };
-        grid_.forEachNear(c, reach, add);
-        // The ghosts: periodic images and other processors' particles
-        if (s.nGhosts())
-        {
-            ghostGrid_.forEachNear(c, reach, [&](const label k) { add(s.size() + k); });
-        }
+        // The ghosts too: periodic images and other processors' particles
+        neighbourhood_.forEachNear(s, c, reach, add);
         alpha[celli] = min(a, scalar(1));
         if (a > SMALL)
         {
@@ -283,7 +236,7 @@ void Foam::sphCloud::writeControl() const
     DynamicList<label> in;
     forAll(c.positions(), k)
     {
-        const label celli = findCell(c.positions()[k]);
+        const label celli = neighbourhood_.findCell(c.positions()[k]);
         if (celli < 0) continue;
         cloud.addParticle(new passiveParticle(mesh_, c.positions()[k], celli));
         in.append(k);

@@ -128,6 +128,13 @@ public:
         scalar h() const { return h_; }
         scalar mass() const { return mass_; }
 
+        //- f(U, a, rho, p, h, mass, origId): the fields besides the
+        //  position, in the order of sphFluidState::withParticleFields
+        template<class F>
+        void withFields(const F& f) { f(U_, a_, rho_, p_, h_, mass_, origId()); }
+        template<class F>
+        void withFields(const F& f) const { f(U_, a_, rho_, p_, h_, mass_, origId()); }
+
 
     // I-O
 

@@ -101,11 +101,11 @@ Foam::implicitSolver::implicitSolver
             << ": pressureSolver " << name << " solves for the summation density"
             << " (valid: summation)" << exit(FatalIOError);
     }
-    if (cloud.pressureGradient() != sphCloud::pressureGradientForm::monaghan)
+    if (cloud.pressureGradient() != sphPasses::pressureGradientForm::monaghan)
     {
         FatalIOErrorInFunction(cd)
             << "pressureGradient "
-            << sphCloud::pressureGradientNames[cloud.pressureGradient()]
+            << sphPasses::pressureGradientNames[cloud.pressureGradient()]
             << ": pressureSolver " << name << "'s diagonal is that of the symmetric"
             << " (monaghan) form (valid: monaghan)" << exit(FatalIOError);
     }
