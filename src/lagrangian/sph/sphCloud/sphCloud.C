@@ -23,14 +23,6 @@ namespace Foam
     defineTemplateTypeNameAndDebug(Cloud<sphParticle>, 0);
 }
 
-const Foam::Enum<Foam::sphCloud::densityForm>
-Foam::sphCloud::densityNames
-({
-    { densityForm::summation, "summation" },
-    { densityForm::continuity, "continuity" },
-});
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sphCloud::sphCloud
@@ -60,22 +52,6 @@ Foam::sphCloud::sphCloud
     domain_(mesh.bounds()),
     wallMesh_(mesh),
     neighbourhood_(mesh, wallMesh_()),
-    pressureGradient_
-    (
-        readEnum(sphPasses::pressureGradientNames, "pressureGradient", dict_, pressureGradientForm::monaghan
-        )
-    ),
-    density_
-    (
-        readEnum(densityNames, "density", dict_, densityForm::summation)
-    ),
-    densityDiffusion_
-    (
-        densityDiffusionModel::New
-        (
-            keywords::optionalDict(dict_, "densityDiffusion"), dict_
-        )
-    ),
     shifting_(shiftingModel::New(keywords::optionalDict(dict_, "shifting"))),
     eulerianOutput_(keywords::getOrDefault<bool>(dict_, "eulerianOutput", false)),
     dampingEndTime_(0),
@@ -84,15 +60,8 @@ Foam::sphCloud::sphCloud
     writeWalls_(keywords::getOrDefault<bool>(dict_, "writeWalls", true)),
     controlSeconds_(0)
 {
-    if (densityDiffusion_->active() && density_ != densityForm::continuity)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "densityDiffusion " << densityDiffusion_->type() << " acts on"
-            << " the continuity equation: give density continuity, or"
-            << " densityDiffusion { type none; } with density summation"
-            << exit(FatalIOError);
-    }
-    // wcsph's; an implicit solver sets its own
+    // The Verlet lists' default skin (a solver that rebuilds every step
+    // sets its own)
     defaultNeighbourSkin(0.1);
 
     if (keywords::found(dict_, "damping"))
@@ -177,20 +146,6 @@ Foam::sphCloud::sphCloud
     walls_.reset(new wallReflection(wallMesh_(), restitution));
 
     smoothingLength_->initialise(state_);
-    if
-    (
-        smoothingLength_->conservative()
-     && (
-            density_ != densityForm::summation
-         || pressureGradient_ != pressureGradientForm::monaghan
-        )
-    )
-    {
-        FatalIOErrorInFunction(dict_)
-            << "smoothingLength " << smoothingLength_->type() << " is the"
-            << " conservative variable-h form: it needs density summation and"
-            << " pressureGradient monaghan" << exit(FatalIOError);
-    }
     if (gMin(state_.h) <= 0)
     {
         FatalIOErrorInFunction(dict_)
@@ -392,11 +347,10 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::densitySum
 }
 
 
-void Foam::sphCloud::computeDensity()
+void Foam::sphCloud::computeDensity(const bool sum)
 {
-    const bool summation = density_ == densityForm::summation;
-    tmp<scalarField> rho = densitySum(true, summation);
-    if (summation) state_.rho = rho;
+    tmp<scalarField> rho = densitySum(true, sum);
+    if (sum) state_.rho = rho;
 }
 
 
@@ -415,12 +369,13 @@ void Foam::sphCloud::addPairAccelerations
 (
     const viscousCoeffs& v,
     const bool pressure,
+    const pressureGradientForm form,
     vectorField& a
 ) const
 {
     sphPasses::pairForces
     (
-        state_, *W_, v, soundSpeed_, pressureGradient_,
+        state_, *W_, v, soundSpeed_, form,
         smoothingLength_->conservative(), pressure, a
     );
 }
@@ -428,7 +383,7 @@ void Foam::sphCloud::addPairAccelerations
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::sphCloud::estimateDensity(const bool fresh)
+void Foam::sphCloud::estimateDensity(const bool fresh, const bool sumDensity)
 {
     updateNeighbours(fresh);
     if
@@ -450,7 +405,7 @@ void Foam::sphCloud::estimateDensity(const bool fresh)
         // New h: the lists stay if their skin covers its growth
         updateNeighbours();
     }
-    computeDensity();
+    computeDensity(sumDensity);
     state_.refreshGhosts();
 }
 
@@ -464,15 +419,15 @@ void Foam::sphCloud::resetState()
 }
 
 
-void Foam::sphCloud::resume()
+void Foam::sphCloud::resume(const bool sumDensity)
 {
     // Neighbours and pair gradients for the first drift
     updateNeighbours();
-    computeDensity();
+    computeDensity(sumDensity);
 }
 
 
-void Foam::sphCloud::prepareAccelerations()
+void Foam::sphCloud::prepareAccelerations(const bool sumDensity)
 {
     if (control_->active())
     {
@@ -482,7 +437,7 @@ void Foam::sphCloud::prepareAccelerations()
             smoothingLength_->setControl(control_->positions(), control_->lengths());
         });
     }
-    estimateDensity();
+    estimateDensity(false, sumDensity);
     if (control_->active())
     {
         // The density weight of the control lengths, on the current lists
@@ -502,13 +457,17 @@ void Foam::sphCloud::correctWalls(const equationOfState* eos, const vector& g)
 }
 
 
-void Foam::sphCloud::accelerations(const bool pressure)
+void Foam::sphCloud::accelerations
+(
+    const bool pressure,
+    const pressureGradientForm form
+)
 {
     state_.refreshGhosts();
     state_.a = g_;
     if (pressure)
     {
-        addPairAccelerations(viscous_, true, state_.a);
+        addPairAccelerations(viscous_, true, form, state_.a);
         if (boundary_->active())
         {
             boundary_->addAcceleration(state_, *W_, state_.a);
@@ -516,7 +475,7 @@ void Foam::sphCloud::accelerations(const bool pressure)
     }
     else
     {
-        addPairAccelerations(viscous_, false, state_.a);
+        addPairAccelerations(viscous_, false, form, state_.a);
     }
     if (boundary_->active())
     {
@@ -548,7 +507,7 @@ void Foam::sphCloud::pressureAccelerations(vectorField& a)
     a.setSize(state_.size());
     a = Zero;
     // No viscous coefficients: the pair pass sums the pressure term alone
-    addPairAccelerations(viscousCoeffs(), true, a);
+    addPairAccelerations(viscousCoeffs(), true, pressureGradientForm::monaghan, a);
     if (boundary_->active())
     {
         boundary_->addAcceleration(state_, *W_, a);
@@ -573,29 +532,8 @@ void Foam::sphCloud::densityRate(scalarField& drhodt)
 }
 
 
-void Foam::sphCloud::integrateDensity(const scalar dt)
-{
-    const label n = state_.size();
-    scalarField drhodt;
-    densityRate(drhodt);
-    if (densityDiffusion_->active())
-    {
-        densityDiffusion_->addRate(state_, g_, drhodt);
-    }
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i) state_.rho[i] += dt*drhodt[i];
-}
-
-
 void Foam::sphCloud::drift(const scalar dt)
 {
-    // Density is a position-like variable: it moves with the half-step
-    // velocity on the neighbour lists of the start of the step
-    if (density_ == densityForm::continuity)
-    {
-        integrateDensity(dt);
-    }
-
     sphPasses::drift(state_, *walls_, dt);
 }
 

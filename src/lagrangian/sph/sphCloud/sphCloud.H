@@ -12,30 +12,19 @@ Class
     Foam::sphCloud
 
 Description
-    A cloud of SPH fluid particles (seed ch. 2.2) of rest density `rho0`
-    (a keyword of the fluid; cases that give it only in equationOfState
-    still run). It owns its submodels, each chosen by `type` in a
-    sub-dictionary of constant/<cloudName>Properties: kernel, viscosity,
-    boundary, smoothingLength, control. The particles of the cloud are the
-    read/write form; the SPH loops run on sphFluidState's arrays. The
-    pressure solver (pressureSolver.H: wcsph, dfsph) owns the order of a
-    step and composes the passes below; the cloud does not know it.
-
-    A 2D mesh (one cell thick with empty patches) gives a 2D run: 2D kernel
-    normalisation and particles held on the mid-plane.
-
-    The passes: prepareAccelerations (control moved, particles sorted by
-    grid cell, neighbours, h, density summed over fluid and boundary),
-    then accelerations (body, viscous, control forces and, once the
-    solver has set the pressure, pressure and wall terms in the same pair
-    pass); kick, drift; finishStep (control's velocity constraint,
-    damping, storing the particles at write times). With `density
-    continuity;` the density is a state integrated with the positions in
-    the drift instead (leapfrog on (x, rho)).
-    An optional `damping` dictionary settles a scene at rest first.
-    `kernelSymmetrisation meanLength|meanKernel;` chooses how pairs with
-    different h are symmetrised (sphKernelTable.H; default meanLength);
-    smoothingLength gradH replaces both by the conservative grad-h form.
+    The OpenFOAM Cloud of SPH fluid particles (seed ch. 2.2) of rest
+    density `rho0` (a keyword of the fluid; cases that give it only in
+    equationOfState still run): it reads and writes the particles, owns the
+    submodels chosen by `type` in constant/<cloudName>Properties (kernel,
+    viscosity, boundary, smoothingLength, shifting, control) and offers the
+    passes of a step to the pressure solver (pressureSolver.H), which
+    orders them and owns its own physics (wcsph: equation of state,
+    density form, pressure-gradient form, integrator). The SPH loops run
+    on sphFluidState's arrays, near neighbours found by sphNeighbourhood,
+    the loops themselves in passes/. A 2D mesh (one cell thick with empty
+    patches) gives a 2D run. `damping { endTime; timeScale; }` settles a
+    scene at rest first; `kernelSymmetrisation meanLength|meanKernel`
+    chooses how pairs with different h are symmetrised (sphKernelTable.H).
 
 SourceFiles
     sphCloud.C
@@ -59,7 +48,6 @@ SourceFiles
 #include "equationOfState.H"
 #include "viscosityModel.H"
 #include "boundaryModel.H"
-#include "densityDiffusionModel.H"
 #include "shiftingModel.H"
 #include "smoothingLengthModel.H"
 #include "controlModel.H"
@@ -78,11 +66,6 @@ class sphCloud
 public:
 
     using pressureGradientForm = sphPasses::pressureGradientForm;
-
-    //- Density from the kernel sum of positions, or integrated from the
-    //  continuity equation (full density at a free surface)
-    enum class densityForm { summation, continuity };
-    static const Enum<densityForm> densityNames;
 
 private:
 
@@ -119,12 +102,6 @@ private:
     autoPtr<smoothingLengthModel> smoothingLength_;
     autoPtr<controlModel> control_;
     autoPtr<wallReflection> walls_;
-
-    pressureGradientForm pressureGradient_;
-    densityForm density_;
-
-    //- delta-SPH diffusion in the continuity equation (`none` by default)
-    autoPtr<densityDiffusionModel> densityDiffusion_;
 
     //- Particle shifting at the end of each step (`none` by default)
     autoPtr<shiftingModel> shifting_;
@@ -192,8 +169,8 @@ private:
             scalarField* dRhodh = nullptr
         );
 
-        //- Pair kernel gradients and, for summation, the density
-        void computeDensity();
+        //- Pair kernel gradients and, with sum, the summation density
+        void computeDensity(const bool sum);
 
         //- Summation density at the current h into a new field, at the
         //  listed particles only (nullptr: all), with its h-derivative if
@@ -204,16 +181,13 @@ private:
             scalarField* dRhodh = nullptr
         );
 
-        //- Continuity: rho += dt (sum_j m_j v_ij . grad W_ij + walls +
-        //  density diffusion)
-        void integrateDensity(const scalar dt);
-
         //- a += the pair pass's terms: every viscosity model in v and,
-        //  with pressure, the pressure term (sphPasses::pairForces)
+        //  with pressure, the pressure term in form (sphPasses::pairForces)
         void addPairAccelerations
         (
             const viscousCoeffs& v,
             const bool pressure,
+            const pressureGradientForm form,
             vectorField& a
         ) const;
 
@@ -249,8 +223,6 @@ public:
         const vector& g() const { return g_; }
         const viscousCoeffs& viscous() const { return viscous_; }
         const boundaryModel& boundary() const { return *boundary_; }
-        densityForm density() const { return density_; }
-        pressureGradientForm pressureGradient() const { return pressureGradient_; }
         const smoothingLengthModel& smoothingLength() const { return *smoothingLength_; }
         bool freshStart() const { return fresh_; }
         const controlModel& control() const { return *control_; }
@@ -272,11 +244,11 @@ public:
         scalar neighbourSkin() const { return neighbourhood_.skin(); }
 
         //- A restart: neighbour lists and pair gradients at the state read
-        void resume();
+        void resume(const bool sumDensity = true);
 
         //- Control moved to the current time, then neighbours, h and
         //  density at the current positions
-        void prepareAccelerations();
+        void prepareAccelerations(const bool sumDensity = true);
 
         //- The wall particles' state from the fluid pressure (adami2012's
         //  extrapolation with body force g; wall density from eos, or
@@ -285,7 +257,11 @@ public:
 
         //- a = g + viscous + control forces (+ pressure and wall pressure
         //  from the current p, when pressure)
-        void accelerations(const bool pressure);
+        void accelerations
+        (
+            const bool pressure,
+            const pressureGradientForm form = pressureGradientForm::monaghan
+        );
 
         //- a = the pressure and wall-pressure accelerations of the current
         //  p alone (an implicit solver's iterations: p an increment), right
@@ -323,7 +299,7 @@ public:
 
         //- Neighbours, smoothing lengths and density at the current
         //  positions (fresh: lists rebuilt even if still valid)
-        void estimateDensity(const bool fresh = false);
+        void estimateDensity(const bool fresh = false, const bool sumDensity = true);
 
         //- Back to the particles as read (or last stored), the
         //  smoothing-length model restarted: repeated static estimates

@@ -94,20 +94,25 @@ Foam::implicitSolver::implicitSolver
             << " divergence solve; 0: all do)" << exit(FatalIOError);
     }
     const dictionary& cd = cloud.dict();
-    if (cloud.density() != sphCloud::densityForm::summation)
+    // WCSPH's forms, where a case gives them (a dam-break template serves
+    // both): this solver sums the density, and its diagonal is that of the
+    // symmetric (monaghan) pressure gradient
+    for
+    (
+        const std::pair<const char*, const char*> form
+      : {std::make_pair("density", "summation"), std::make_pair("pressureGradient", "monaghan")}
+    )
     {
-        FatalIOErrorInFunction(cd)
-            << "density " << sphCloud::densityNames[cloud.density()]
-            << ": pressureSolver " << name << " solves for the summation density"
-            << " (valid: summation)" << exit(FatalIOError);
-    }
-    if (cloud.pressureGradient() != sphPasses::pressureGradientForm::monaghan)
-    {
-        FatalIOErrorInFunction(cd)
-            << "pressureGradient "
-            << sphPasses::pressureGradientNames[cloud.pressureGradient()]
-            << ": pressureSolver " << name << "'s diagonal is that of the symmetric"
-            << " (monaghan) form (valid: monaghan)" << exit(FatalIOError);
+        if (!keywords::found(cd, form.first)) continue;
+        const word given = keywords::get<word>(cd, form.first);
+        if (given != form.second)
+        {
+            FatalIOErrorInFunction(cd)
+                << form.first << ' ' << given << ": pressureSolver " << name
+                << " takes " << form.first << ' ' << form.second << " (valid: "
+                << form.second << "; the others are wcsph's)"
+                << exit(FatalIOError);
+        }
     }
     if (cloud.smoothingLength().conservative())
     {

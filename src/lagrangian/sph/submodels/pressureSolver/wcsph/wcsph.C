@@ -11,6 +11,7 @@ License
 
 #include "wcsph.H"
 #include "keywords.H"
+#include "readEnum.H"
 #include "sphCloud.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -22,6 +23,14 @@ namespace pressureSolvers
     addToRunTimeSelectionTable(pressureSolver, wcsph, dictionary);
 }
 }
+
+
+const Foam::Enum<Foam::pressureSolvers::wcsph::densityForm>
+Foam::pressureSolvers::wcsph::densityNames
+({
+    { densityForm::summation, "summation" },
+    { densityForm::continuity, "continuity" },
+});
 
 
 namespace
@@ -44,8 +53,50 @@ Foam::pressureSolvers::wcsph::wcsph(const dictionary& dict, sphCloud& cloud)
 :
     pressureSolver(dict, cloud),
     eos_(newEos(cloud)),
-    integrator_(sphIntegrator::New(keywords::subDict(cloud.dict(), "integrator")))
+    integrator_(sphIntegrator::New(keywords::subDict(cloud.dict(), "integrator"))),
+    density_
+    (
+        readEnum(densityNames, "density", cloud.dict(), densityForm::summation)
+    ),
+    pressureGradient_
+    (
+        readEnum
+        (
+            sphPasses::pressureGradientNames, "pressureGradient", cloud.dict(),
+            sphPasses::pressureGradientForm::monaghan
+        )
+    ),
+    densityDiffusion_
+    (
+        densityDiffusionModel::New
+        (
+            keywords::optionalDict(cloud.dict(), "densityDiffusion"), cloud.dict()
+        )
+    )
 {
+    const dictionary& cd = cloud.dict();
+    if (densityDiffusion_->active() && density_ != densityForm::continuity)
+    {
+        FatalIOErrorInFunction(cd)
+            << "densityDiffusion " << densityDiffusion_->type() << " acts on"
+            << " the continuity equation: give density continuity, or"
+            << " densityDiffusion { type none; } with density summation"
+            << exit(FatalIOError);
+    }
+    if
+    (
+        cloud.smoothingLength().conservative()
+     && (
+            !summation()
+         || pressureGradient_ != sphPasses::pressureGradientForm::monaghan
+        )
+    )
+    {
+        FatalIOErrorInFunction(cd)
+            << "smoothingLength " << cloud.smoothingLength().type() << " is the"
+            << " conservative variable-h form: it needs density summation and"
+            << " pressureGradient monaghan" << exit(FatalIOError);
+    }
     cloud.setSoundSpeed(eos_->c0());
 }
 
@@ -58,7 +109,7 @@ void Foam::pressureSolvers::wcsph::start()
     }
     else
     {
-        cloud_.resume();
+        cloud_.resume(summation());
     }
 }
 
@@ -86,7 +137,7 @@ void Foam::pressureSolvers::wcsph::describe(Ostream& os) const
 {
     os  << "    pressureSolver wcsph: equationOfState " << eos_->type()
         << " (c0 " << eos_->c0() << "), density "
-        << sphCloud::densityNames[cloud_.density()]
+        << densityNames[density_]
         << ", integrator " << integrator_->type()
         << ", neighbourSkin " << cloud_.neighbourSkin() << endl;
 }
@@ -98,17 +149,35 @@ void Foam::pressureSolvers::wcsph::kick(const scalar dt)
 }
 
 
+void Foam::pressureSolvers::wcsph::integrateDensity(const scalar dt)
+{
+    scalarField drhodt;
+    cloud_.densityRate(drhodt);
+    sphFluidState& s = cloud_.fluid();
+    if (densityDiffusion_->active())
+    {
+        densityDiffusion_->addRate(s, cloud_.g(), drhodt);
+    }
+    const label n = s.size();
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i) s.rho[i] += dt*drhodt[i];
+}
+
+
 void Foam::pressureSolvers::wcsph::drift(const scalar dt)
 {
+    // Density is a position-like variable: it moves with the half-step
+    // velocity on the neighbour lists of the start of the step
+    if (!summation()) integrateDensity(dt);
     cloud_.drift(dt);
 }
 
 
 void Foam::pressureSolvers::wcsph::accelerations()
 {
-    cloud_.prepareAccelerations();
+    cloud_.prepareAccelerations(summation());
     sphFluidState& s = cloud_.fluid();
     eos_->correct(s.rho, s.p);
     cloud_.correctWalls(eos_.get(), cloud_.g());
-    cloud_.accelerations(true);
+    cloud_.accelerations(true, pressureGradient_);
 }

@@ -16,8 +16,11 @@ Description
     or no entry): the pressure follows from the density through the
     equation of state (`equationOfState { type tait|linear; c0 ..; }`, the
     fluid's rho0), the density is summed or integrated (`density
-    summation|continuity`), and the integrator (`integrator { type
-    leapfrog; CFL ..; }`) steps with the acoustic CFL h/(c0 + |v|max).
+    summation|continuity`, continuity with an optional `densityDiffusion`),
+    the pressure gradient is `pressureGradient monaghan|mueller2003`, and
+    the integrator (`integrator { type leapfrog; CFL ..; }`) steps with the
+    acoustic CFL h/(c0 + |v|max). These keywords stand at the top level of
+    the cloud's properties.
     One evaluation of the accelerations per step: neighbours, h, density,
     p(rho), the walls' pressure, then pressure, viscous, wall and control
     accelerations in one pass over the pairs.
@@ -37,6 +40,9 @@ SourceFiles
 #include "sphStepper.H"
 #include "sphIntegrator.H"
 #include "equationOfState.H"
+#include "densityDiffusionModel.H"
+#include "pairForces.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -48,8 +54,28 @@ class wcsph
     public pressureSolver,
     public sphStepper
 {
+public:
+
+    //- Density from the kernel sum of positions, or integrated from the
+    //  continuity equation (full density at a free surface)
+    enum class densityForm { summation, continuity };
+    static const Enum<densityForm> densityNames;
+
+private:
+
     autoPtr<equationOfState> eos_;
     autoPtr<sphIntegrator> integrator_;
+    const densityForm density_;
+    const sphPasses::pressureGradientForm pressureGradient_;
+
+    //- delta-SPH diffusion in the continuity equation (`none` by default)
+    autoPtr<densityDiffusionModel> densityDiffusion_;
+
+    bool summation() const { return density_ == densityForm::summation; }
+
+    //- Continuity: rho += dt (sum_j m_j v_ij . grad W_ij + walls +
+    //  density diffusion)
+    void integrateDensity(const scalar dt);
 
 public:
 
