@@ -39,25 +39,26 @@ SourceFiles
 #include "sphParticle.H"
 #include "IOdictionary.H"
 #include "fvMesh.H"
-#include "Enum.H"
 #include "sphFluidState.H"
 #include "sphNeighbourhood.H"
 #include "pairForces.H"
-#include "sphKernel.H"
-#include "sphKernelTable.H"
-#include "equationOfState.H"
-#include "viscosityModel.H"
-#include "boundaryModel.H"
-#include "shiftingModel.H"
-#include "smoothingLengthModel.H"
-#include "controlModel.H"
-#include "clockValue.H"
-#include "wallReflection.H"
+#include "viscousCoeffs.H"
 #include "wallMesh.H"
-#include "wallCloudWriter.H"
 
 namespace Foam
 {
+
+// The models the cloud owns (their headers: where they are used)
+class sphKernel;
+class sphKernelTable;
+class equationOfState;
+class viscosityModel;
+class boundaryModel;
+class shiftingModel;
+class smoothingLengthModel;
+class controlModel;
+class wallReflection;
+class wallCloudWriter;
 
 class sphCloud
 :
@@ -134,12 +135,7 @@ private:
 
         //- Run a control call, adding its wall time to controlSeconds_
         template<class Call>
-        void timedControl(const Call& call)
-        {
-            const clockValue start(true);
-            call();
-            controlSeconds_ += start.elapsed();
-        }
+        void timedControl(const Call& call);
 
         //- Fill the arrays from the particles read
         void readState();
@@ -155,7 +151,7 @@ private:
         //  be used up
         void updateNeighbours(const bool force = false)
         {
-            neighbourhood_.update(state_, *boundary_, force);
+            neighbourhood_.update(state_, *boundary_.get(), force);
         }
 
         //- Sum_j m_j W_ij (+ walls, when walls) into a new field, where
@@ -200,6 +196,8 @@ public:
         const vector& g
     );
 
+    ~sphCloud();
+
     sphCloud(const sphCloud&) = delete;
     void operator=(const sphCloud&) = delete;
 
@@ -215,17 +213,17 @@ public:
         const sphFluidState& state() const { return state_; }
         //- The state, for the pressure solver's own fields (p, U)
         sphFluidState& fluid() { return state_; }
-        const sphKernel& kernel() const { return *kernel_; }
-        const sphKernelTable& kernelTable() const { return *W_; }
+        const sphKernel& kernel() const { return *kernel_.get(); }
+        const sphKernelTable& kernelTable() const { return *W_.get(); }
         const IOdictionary& dict() const { return dict_; }
         const fvMesh& mesh() const { return mesh_; }
         scalar rho0() const { return rho0_; }
         const vector& g() const { return g_; }
         const viscousCoeffs& viscous() const { return viscous_; }
-        const boundaryModel& boundary() const { return *boundary_; }
-        const smoothingLengthModel& smoothingLength() const { return *smoothingLength_; }
+        const boundaryModel& boundary() const { return *boundary_.get(); }
+        const smoothingLengthModel& smoothingLength() const { return *smoothingLength_.get(); }
         bool freshStart() const { return fresh_; }
-        const controlModel& control() const { return *control_; }
+        const controlModel& control() const { return *control_.get(); }
         label nDim() const { return state_.nDim; }
         label nLost() const { return returnReduce(nLost_, sumOp<label>()); }
         label nListBuilds() const { return neighbourhood_.nBuilds(); }
@@ -289,7 +287,7 @@ public:
         //  estimate)
         void shift(const scalar dt);
 
-        bool shifting() const { return shifting_->active(); }
+        bool shifting() const;
 
         //- Velocity update v += dt a
         void kick(const scalar dt);

@@ -10,6 +10,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "sphKernelTable.H"
+#include "controlModel.H"
+#include "wallCloudWriter.H"
 #include "volFields.H"
 #include "tetIndices.H"
 #include "passiveParticleCloud.H"

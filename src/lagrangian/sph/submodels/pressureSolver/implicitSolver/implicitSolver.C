@@ -13,6 +13,9 @@ License
 #include "keywords.H"
 #include "readEnum.H"
 #include "sphCloud.H"
+#include "boundaryModel.H"
+#include "smoothingLengthModel.H"
+#include "sphKernelTable.H"
 
 
 

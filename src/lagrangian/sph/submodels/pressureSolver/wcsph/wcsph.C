@@ -12,6 +12,7 @@ License
 #include "wcsph.H"
 #include "keywords.H"
 #include "readEnum.H"
+#include "smoothingLengthModel.H"
 #include "sphCloud.H"
 #include "addToRunTimeSelectionTable.H"
 
