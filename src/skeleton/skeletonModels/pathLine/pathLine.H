@@ -12,7 +12,7 @@ Class
     Foam::skeletonModels::pathLine
 
 Description
-    A user path is its own skeleton (METHOD.md section 2): K nodes at equal
+    A user path is its own skeleton (doc/method.md section 2): K nodes at equal
     arc length along it, first and last at its ends, each with the unit
     tangent; consecutive nodes joined. The path is the polyline through
     `points`, or with `spline true` OpenFOAM's Catmull-Rom spline through

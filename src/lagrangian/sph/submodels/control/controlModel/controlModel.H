@@ -12,7 +12,7 @@ Class
     Foam::controlModel
 
 Description
-    Base of the skeletal control models (METHOD.md section 3, seed 2.3 and
+    Base of the skeletal control models (doc/method.md section 3, seed 2.3 and
     4.3), selected by `control { type <name>; }` in the cloud's dictionary
     (absent: none, which costs nothing). A derived model chooses the
     control particles and says where they are and how fast they move at
