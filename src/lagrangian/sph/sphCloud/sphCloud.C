@@ -128,11 +128,7 @@ Foam::sphCloud::sphCloud
             << " (valid with -parallel: control none; run control cases"
             << " serial)" << exit(FatalIOError);
     }
-    if
-    (
-        Pstream::parRun()
-     && (smoothingLength_->type() == "contour" || smoothingLength_->type() == "contourDensity")
-    )
+    if (Pstream::parRun() && smoothingLength_->serialOnly())
     {
         FatalIOErrorInFunction(keywords::subDict(dict_, "smoothingLength"))
             << "type " << smoothingLength_->type() << " in a parallel run:"

@@ -191,18 +191,12 @@ void Foam::sphCloud::accelerations
     {
         boundary_->addViscousAcceleration(state_, *W_, viscous_, rho0_, state_.a);
     }
-    if
-    (
-        control_->active()
-     && control_->form() == controlModel::interpretation::force
-    )
-    {
-        timedControl([&]{ control_->addAccelerations(state_, *W_, neighbourhood_.grid(), rho0_); });
-    }
     if (control_->active())
     {
-        // The shape term acts as a force in either interpretation
-        timedControl([&]{ control_->addShapeAccelerations(state_, mesh_.time().value()); });
+        timedControl([&]
+        {
+            control_->addForces(state_, *W_, neighbourhood_.grid(), rho0_, mesh_.time().value());
+        });
     }
     if (state_.emptyDir >= 0)
     {
@@ -250,15 +244,15 @@ void Foam::sphCloud::drift(const scalar dt)
 
 void Foam::sphCloud::finishStep(const scalar dt, const scalar lastKick)
 {
-    if
-    (
-        control_->active()
-     && control_->form() == controlModel::interpretation::velocity
-    )
+    if (control_->active())
     {
         // The step's last prepareAccelerations moved the control to t
-        timedControl([&]{ control_->constrainVelocities(state_, *W_, neighbourhood_.grid(), lastKick, g_); });
-        if (state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
+        bool constrained = false;
+        timedControl([&]
+        {
+            constrained = control_->constrain(state_, *W_, neighbourhood_.grid(), lastKick, g_);
+        });
+        if (constrained && state_.emptyDir >= 0) state_.U.replace(state_.emptyDir, 0);
     }
 
     if (mesh_.time().value() <= dampingEndTime_)

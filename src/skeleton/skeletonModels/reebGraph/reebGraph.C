@@ -11,6 +11,7 @@ License
 
 #include "readEnum.H"
 #include "reebGraph.H"
+#include "sectionDepth.H"
 #include "levelPlanes.H"
 #include "targetSurfaceCGAL.H"
 #include "addToRunTimeSelectionTable.H"
@@ -95,76 +96,6 @@ struct moments
         for (label i = 1; i + 1 < n; ++i) addTriangle(poly[0], poly[i], poly[i + 1]);
     }
 };
-
-//- Even-odd inside test of p against closed loops, in the plane (e1, e2)
-bool inLoops(const point& p, const List<pointField>& loops, const vector& e1, const vector& e2)
-{
-    const scalar u = p & e1, v = p & e2;
-    bool in = false;
-    for (const pointField& loop : loops)
-    {
-        forAll(loop, i)
-        {
-            const point& a = loop[i];
-            const point& b = loop[loop.fcIndex(i)];
-            const scalar va = a & e2, vb = b & e2;
-            if ((va > v) != (vb > v))
-            {
-                const scalar ua = a & e1, ub = b & e1;
-                if (u < ua + (v - va)/(vb - va)*(ub - ua)) in = !in;
-            }
-        }
-    }
-    return in;
-}
-
-
-//- The deepest point of a node's mid-plane cross-section near its
-//  centroid c: maximises depth - |p - c|/2 over a grid on the section's
-//  box, refined twice round the best (depth: minus the signed distance)
-point deepestNear
-(
-    const targetSurface& surf,
-    const List<pointField>& loops,
-    const point& c,
-    const vector& e1,
-    const vector& e2,
-    const vector& d,
-    const scalar hMid
-)
-{
-    scalar uMin = VGREAT, uMax = -VGREAT, vMin = VGREAT, vMax = -VGREAT;
-    for (const pointField& loop : loops)
-    {
-        for (const point& p : loop)
-        {
-            uMin = min(uMin, p & e1); uMax = max(uMax, p & e1);
-            vMin = min(vMin, p & e2); vMax = max(vMax, p & e2);
-        }
-    }
-    auto at = [&](const scalar u, const scalar v) { return u*e1 + v*e2 + hMid*d; };
-    point best = c;
-    scalar bestScore = -VGREAT;
-    scalar uc = 0.5*(uMin + uMax), vc = 0.5*(vMin + vMax);
-    scalar du = 0.5*(uMax - uMin), dv = 0.5*(vMax - vMin);
-    for (label round = 0; round < 3; ++round)
-    {
-        const label n = round ? 8 : 32;
-        for (label i = 0; i <= n; ++i)
-        {
-            for (label j = 0; j <= n; ++j)
-            {
-                const point p = at(uc + du*(2.0*i/n - 1), vc + dv*(2.0*j/n - 1));
-                if (!inLoops(p, loops, e1, e2) || !surf.inside(p)) continue;
-                const scalar score = -surf.signedDistance(p) - 0.5*mag(p - c);
-                if (score > bestScore) { bestScore = score; best = p; }
-            }
-        }
-        uc = best & e1; vc = best & e2;
-        du /= n/2.0; dv /= n/2.0;
-    }
-    return best;
-}
 
 } // End anonymous namespace
 
@@ -399,10 +330,10 @@ Foam::skeleton Foam::skeletonModels::reebGraph::extract() const
             if
             (
                 nd.contours.size()
-             && !(surf->inside(nd.position) && inLoops(onMid, nd.contours, L.e1(), L.e2()))
+             && !(surf->inside(nd.position) && sectionDepth::inLoops(onMid, nd.contours, L.e1(), L.e2()))
             )
             {
-                nd.position = deepestNear(*surf, nd.contours, nd.position, L.e1(), L.e2(), d, hMid);
+                nd.position = sectionDepth::deepestNear(*surf, nd.contours, nd.position, L.e1(), L.e2(), d, hMid);
                 nd.height = d & nd.position;
             }
         }

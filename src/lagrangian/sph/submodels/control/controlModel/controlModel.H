@@ -240,6 +240,40 @@ public:
         virtual void addShapeAccelerations(sphFluidState&, const scalar) const
         {}
 
+        //- The control's accelerations at time t: the attraction (force
+        //  interpretation) and the shape term (either)
+        void addForces
+        (
+            sphFluidState& s,
+            const sphKernelTable& W,
+            const cellGrid& grid,
+            const scalar rho0,
+            const scalar t
+        ) const
+        {
+            if (interpretation_ == interpretation::force)
+            {
+                addAccelerations(s, W, grid, rho0);
+            }
+            addShapeAccelerations(s, t);
+        }
+
+        //- The velocity interpretation's constraint at the end of a step
+        //  (constrainVelocities); false, nothing done, for force
+        bool constrain
+        (
+            sphFluidState& s,
+            const sphKernelTable& W,
+            const cellGrid& grid,
+            const scalar lastKick,
+            const vector& g
+        ) const
+        {
+            if (interpretation_ != interpretation::velocity) return false;
+            constrainVelocities(s, W, grid, lastKick, g);
+            return true;
+        }
+
         //- Velocity interpretation: blend s.U towards the control (with
         //  keepForces, towards the control's velocity + lastKick (s.a - g))
         void constrainVelocities

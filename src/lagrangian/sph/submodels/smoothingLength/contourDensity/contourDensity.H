@@ -129,6 +129,9 @@ public:
         const sphKernelTable& W
     );
 
+    //- The contour sums are not reduced across processors yet
+    virtual bool serialOnly() const { return true; }
+
     //- The control particles and their fitted lengths (without a skeleton)
     virtual void setControl(const pointField& x, const scalarField& h);
 

@@ -76,6 +76,11 @@ public:
     //  and weights the pressure force by the model's s.omega
     virtual bool conservative() const { return false; }
 
+    //- A model that cannot run decomposed yet says so (the contour sums
+    //  look up the fluid particle nearest to each skeleton node, which is
+    //  not reduced across processors)
+    virtual bool serialOnly() const { return false; }
+
     //- The control particles (positions, kernel lengths), each step when
     //  there is control; models that fit kernels at them use them
     virtual void setControl(const pointField&, const scalarField&) {}
