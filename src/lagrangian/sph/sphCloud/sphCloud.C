@@ -99,7 +99,7 @@ Foam::sphCloud::sphCloud
         )
     );
     viscosity_ = viscosityModel::NewList(keywords::optionalDict(dict_, "viscosity"));
-    for (const viscosityModel& model : viscosity_) model.addCoeffs(viscous_);
+    for (const viscosityModel& model : viscosity_) model.addTerm(viscous_);
     boundary_ = boundaryModel::New(keywords::subDict(dict_, "boundary"), wallMesh_());
     boundary_->setPeriodic(neighbourhood_.periodic());
     if (boundary_->noSlip() && !viscous_.laminar())

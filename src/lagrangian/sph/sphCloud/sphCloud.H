@@ -42,7 +42,7 @@ SourceFiles
 #include "sphFluidState.H"
 #include "sphNeighbourhood.H"
 #include "pairForces.H"
-#include "viscousCoeffs.H"
+#include "viscousTerms.H"
 #include "wallMesh.H"
 
 namespace Foam
@@ -98,7 +98,7 @@ private:
     PtrList<viscosityModel> viscosity_;
 
     //- The selected viscosity models' summed coefficients (constant)
-    viscousCoeffs viscous_;
+    viscousTerms viscous_;
     autoPtr<boundaryModel> boundary_;
     autoPtr<smoothingLengthModel> smoothingLength_;
     autoPtr<controlModel> control_;
@@ -181,7 +181,7 @@ private:
         //  with pressure, the pressure term in form (sphPasses::pairForces)
         void addPairAccelerations
         (
-            const viscousCoeffs& v,
+            const viscousTerms& v,
             const bool pressure,
             const pressureGradientForm form,
             vectorField& a
@@ -219,7 +219,7 @@ public:
         const fvMesh& mesh() const { return mesh_; }
         scalar rho0() const { return rho0_; }
         const vector& g() const { return g_; }
-        const viscousCoeffs& viscous() const { return viscous_; }
+        const viscousTerms& viscous() const { return viscous_; }
         const boundaryModel& boundary() const { return *boundary_.get(); }
         const smoothingLengthModel& smoothingLength() const { return *smoothingLength_.get(); }
         bool freshStart() const { return fresh_; }

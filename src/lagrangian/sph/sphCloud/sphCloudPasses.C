@@ -77,7 +77,7 @@ Foam::tmp<Foam::scalarField> Foam::sphCloud::summationDensity
 
 void Foam::sphCloud::addPairAccelerations
 (
-    const viscousCoeffs& v,
+    const viscousTerms& v,
     const bool pressure,
     const pressureGradientForm form,
     vectorField& a
@@ -211,7 +211,7 @@ void Foam::sphCloud::pressureAccelerations(vectorField& a)
     a.setSize(state_.size());
     a = Zero;
     // No viscous coefficients: the pair pass sums the pressure term alone
-    addPairAccelerations(viscousCoeffs(), true, pressureGradientForm::monaghan, a);
+    addPairAccelerations(viscousTerms(), true, pressureGradientForm::monaghan, a);
     if (boundary_->active())
     {
         boundary_->addAcceleration(state_, *W_, a);

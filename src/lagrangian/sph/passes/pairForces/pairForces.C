@@ -25,18 +25,16 @@ namespace
 using namespace Foam;
 using sphPasses::pressureGradientForm;
 
-template
-<
-    pressureGradientForm P, bool Artificial, bool Laminar, bool GradH,
-    bool Pressure
->
+// The fused loop: pressure (when Pressure) and the viscous Terms, in the
+// order viscousTerms lists them, each pair loaded once
+template<pressureGradientForm P, bool GradH, bool Pressure, class... Terms>
 void pairLoop
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    const viscousCoeffs& v,
     const scalar c0,
-    vectorField& a
+    vectorField& a,
+    const Terms&... terms
 )
 {
     const label n = s.size();
@@ -82,22 +80,15 @@ void pairLoop
               ? pOverRho2[i] + pOverRho2[j]
               : 0.5*(s.p[i] + s.p[j])*invRho[i]*invRho[j];
 
-            if (Artificial || Laminar)
+            if constexpr (sizeof...(Terms) > 0)
             {
-                const scalar r2 = magSqr(rij);
-                const scalar hij = 0.5*(s.h[i] + s.h[j]);
-                const vector vij = Ui - s.U[j];
-                if (Artificial)
+                const viscousPair pair
                 {
-                    f += v.Pi(c0, vij & rij, r2, hij, 0.5*(s.rho[i] + s.rho[j]));
-                }
-                if (Laminar)
-                {
-                    ai +=
-                        s.m[j]
-                       *v.laminarFactor(r2, hij, g, invRho[i] + invRho[j])
-                       *vij;
-                }
+                    rij, magSqr(rij), 0.5*(s.h[i] + s.h[j]), Ui - s.U[j], g,
+                    s.rho[i], s.rho[j], invRho[i], invRho[j], s.m[j],
+                    c0, s.nDim
+                };
+                (terms.add(pair, f, ai), ...);
             }
             ai -= s.m[j]*f*g*rij;
         }
@@ -106,30 +97,42 @@ void pairLoop
 }
 
 
-// The instantiation for the selected viscosity models
-template<pressureGradientForm P, bool GradH, bool Pressure>
-void pairLoop
+// The loop compiled for the active terms: term I of viscousTerms joins
+// the chosen ones if active, then the next
+template
+<
+    pressureGradientForm P, bool GradH, bool Pressure, std::size_t I,
+    class... Chosen
+>
+void selectTerms
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    const viscousCoeffs& v,
+    const viscousTerms& v,
     const scalar c0,
-    vectorField& a
+    vectorField& a,
+    const Chosen&... chosen
 )
 {
-    if (v.artificial())
+    if constexpr (I == std::tuple_size<viscousTerms::Terms>::value)
     {
-        v.laminar()
-      ? pairLoop<P, true, true, GradH, Pressure>(s, W, v, c0, a)
-      : pairLoop<P, true, false, GradH, Pressure>(s, W, v, c0, a);
+        // Nothing to add without pressure or viscosity
+        if (Pressure || sizeof...(Chosen) > 0)
+        {
+            pairLoop<P, GradH, Pressure>(s, W, c0, a, chosen...);
+        }
     }
-    else if (v.laminar())
+    else
     {
-        pairLoop<P, false, true, GradH, Pressure>(s, W, v, c0, a);
-    }
-    else if (Pressure)
-    {
-        pairLoop<P, false, false, GradH, Pressure>(s, W, v, c0, a);
+        const auto& term = std::get<I>(v.terms);
+        if (term.active())
+        {
+            selectTerms<P, GradH, Pressure, I + 1>(s, W, v, c0, a, chosen..., term);
+        }
+        else
+        {
+            selectTerms<P, GradH, Pressure, I + 1>(s, W, v, c0, a, chosen...);
+        }
     }
 }
 
@@ -140,7 +143,7 @@ void pairLoop
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    const viscousCoeffs& v,
+    const viscousTerms& v,
     const scalar c0,
     const pressureGradientForm form,
     const bool gradH,
@@ -149,15 +152,15 @@ void pairLoop
 {
     if (gradH)
     {
-        pairLoop<pressureGradientForm::monaghan, true, Pressure>(s, W, v, c0, a);
+        selectTerms<pressureGradientForm::monaghan, true, Pressure, 0>(s, W, v, c0, a);
     }
     else if (form == pressureGradientForm::monaghan)
     {
-        pairLoop<pressureGradientForm::monaghan, false, Pressure>(s, W, v, c0, a);
+        selectTerms<pressureGradientForm::monaghan, false, Pressure, 0>(s, W, v, c0, a);
     }
     else
     {
-        pairLoop<pressureGradientForm::mueller2003, false, Pressure>(s, W, v, c0, a);
+        selectTerms<pressureGradientForm::mueller2003, false, Pressure, 0>(s, W, v, c0, a);
     }
 }
 
@@ -168,7 +171,7 @@ void Foam::sphPasses::pairForces
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    const viscousCoeffs& v,
+    const viscousTerms& v,
     const scalar c0,
     const pressureGradientForm form,
     const bool gradH,

@@ -29,7 +29,7 @@ SourceFiles
 
 #include "sphFluidState.H"
 #include "sphKernelTable.H"
-#include "viscousCoeffs.H"
+#include "viscousTerms.H"
 #include "Enum.H"
 
 namespace Foam
@@ -48,7 +48,7 @@ void pairForces
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    const viscousCoeffs& v,
+    const viscousTerms& v,
     const scalar c0,
     const pressureGradientForm form,
     const bool gradH,

@@ -33,7 +33,7 @@ SourceFiles
 #include "sphFluidState.H"
 #include "sphKernelTable.H"
 #include "equationOfState.H"
-#include "viscousCoeffs.H"
+#include "viscousTerms.H"
 #include "periodicHalo.H"
 
 namespace Foam
@@ -185,7 +185,7 @@ public:
     (
         const sphFluidState& s,
         const sphKernelTable& W,
-        const viscousCoeffs& v,
+        const viscousTerms& v,
         const scalar rho0,
         vectorField& a
     ) const

@@ -109,7 +109,7 @@ void Foam::boundaryParticleModel::addViscousAcceleration
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    const viscousCoeffs& v,
+    const viscousTerms& v,
     const scalar rho0,
     vectorField& a
 ) const
@@ -123,14 +123,14 @@ void Foam::boundaryParticleModel::addViscousAcceleration
         [&](label i, label b, const vector& rib, scalar r, scalar hi, scalar hb)
         {
             const scalar rhoB = ownDensity ? s.rhob[b] : rho0;
-            return
-                s.mb[b]
-               *v.laminarFactor
-                (
-                    r*r, 0.5*(hi + hb), W.dWdr(r, hi, hb)/r,
-                    1/s.rho[i] + 1/rhoB
-                )
-               *(s.U[i] - Ub_[b]);
+            return v.wallTerm
+            (
+                viscousPair
+                {
+                    rib, r*r, 0.5*(hi + hb), s.U[i] - Ub_[b], W.dWdr(r, hi, hb)/r,
+                    s.rho[i], rhoB, 1/s.rho[i], 1/rhoB, s.mb[b], 0, s.nDim
+                }
+            );
         }
     );
 }

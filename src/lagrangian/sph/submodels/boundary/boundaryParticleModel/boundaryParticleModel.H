@@ -103,7 +103,7 @@ public:
     (
         const sphFluidState& s,
         const sphKernelTable& W,
-        const viscousCoeffs& v,
+        const viscousTerms& v,
         const scalar rho0,
         vectorField& a
     ) const;

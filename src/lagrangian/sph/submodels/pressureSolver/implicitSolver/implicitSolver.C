@@ -294,7 +294,7 @@ void Foam::implicitSolver::start()
 
 Foam::scalar Foam::implicitSolver::maxDeltaT() const
 {
-    return limits_.maxDeltaT(cloud_.state(), 0, cloud_.viscous().nu);
+    return limits_.maxDeltaT(cloud_.state(), 0, cloud_.viscous().nuStep());
 }
 
 

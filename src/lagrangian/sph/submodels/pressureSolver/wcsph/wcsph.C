@@ -120,7 +120,7 @@ Foam::scalar Foam::pressureSolvers::wcsph::maxDeltaT() const
     return
         integrator_->limits().maxDeltaT
         (
-            cloud_.state(), eos_->c0(), cloud_.viscous().nu
+            cloud_.state(), eos_->c0(), cloud_.viscous().nuStep()
         );
 }
 

@@ -37,10 +37,10 @@ Foam::viscosityModels::artificial::artificial(const dictionary& dict)
 }
 
 
-void Foam::viscosityModels::artificial::addCoeffs(viscousCoeffs& coeffs) const
+void Foam::viscosityModels::artificial::addTerm(viscousTerms& terms) const
 {
-    coeffs.alpha += alpha_;
-    coeffs.beta += beta_;
+    terms.get<artificialTerm>().alpha += alpha_;
+    terms.get<artificialTerm>().beta += beta_;
 }
 
 

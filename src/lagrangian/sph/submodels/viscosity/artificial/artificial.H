@@ -12,15 +12,10 @@ Class
     Foam::viscosityModels::artificial
 
 Description
-    Monaghan's artificial viscosity (Monaghan 1992), acting only on
-    approaching pairs:
-        Pi_ij = (-alpha c0 mu_ij + beta mu_ij^2)/rho_ij,
-        mu_ij = h_ij (v_ij . r_ij)/(r_ij^2 + 0.01 h_ij^2)  (v_ij . r_ij < 0)
-        a_i  -= sum_j m_j Pi_ij grad W_ij
-    In 2D its shear viscosity is about alpha c0 h/8: keep alpha as small as
-    stability allows, or it slows a dam-break front for the wrong reason.
-    The pair term is evaluated in the cloud's single momentum pass
-    (viscousCoeffs.H); this class holds and checks the coefficients.
+    Monaghan's artificial viscosity (Monaghan 1992), approaching pairs
+    only: `{ type artificial; alpha 0.1; beta 0; }`. Its pair term is
+    artificialTerm.H. In 2D its shear viscosity is about alpha c0 h/8:
+    keep alpha as small as stability allows.
 
 SourceFiles
     artificial.C
@@ -50,7 +45,7 @@ public:
 
     explicit artificial(const dictionary& dict);
 
-    virtual void addCoeffs(viscousCoeffs& coeffs) const;
+    virtual void addTerm(viscousTerms& terms) const;
 };
 
 } // End namespace viscosityModels

@@ -36,9 +36,9 @@ Foam::viscosityModels::laminar::laminar(const dictionary& dict)
 }
 
 
-void Foam::viscosityModels::laminar::addCoeffs(viscousCoeffs& coeffs) const
+void Foam::viscosityModels::laminar::addTerm(viscousTerms& terms) const
 {
-    coeffs.nu += nu_;
+    terms.get<laminarTerm>().nu += nu_;
 }
 
 

@@ -12,13 +12,9 @@ Class
     Foam::viscosityModels::laminar
 
 Description
-    Laminar (Newtonian) viscosity in the form of Morris, Fox & Zhu 1997:
-        a_i += sum_j m_j (mu_i + mu_j)/(rho_i rho_j)
-               (r_ij . grad W_ij)/(r_ij^2 + 0.01 h_ij^2) v_ij,  mu = rho nu
-    It uses the kernel's first derivative only, so it is accurate with any
-    kernel of the family.
-    The pair term is evaluated in the cloud's single momentum pass
-    (viscousCoeffs.H); this class holds and checks the coefficients.
+    Laminar (Newtonian) viscosity in the form of Morris, Fox & Zhu (1997):
+    `{ type laminar; nu 1e-6; }`. Its pair term is laminarTerm.H (the
+    kernel's first derivative only; not angular-momentum conserving).
 
 SourceFiles
     laminar.C
@@ -47,7 +43,7 @@ public:
 
     explicit laminar(const dictionary& dict);
 
-    virtual void addCoeffs(viscousCoeffs& coeffs) const;
+    virtual void addTerm(viscousTerms& terms) const;
 };
 
 } // End namespace viscosityModels

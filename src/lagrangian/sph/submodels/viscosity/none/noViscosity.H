@@ -38,7 +38,7 @@ public:
 
     virtual bool active() const { return false; }
 
-    virtual void addCoeffs(viscousCoeffs&) const {}
+    virtual void addTerm(viscousTerms&) const {}
 };
 
 } // End namespace viscosityModels

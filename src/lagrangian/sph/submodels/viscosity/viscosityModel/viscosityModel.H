@@ -37,7 +37,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "PtrList.H"
 #include "runTimeSelectionTables.H"
-#include "viscousCoeffs.H"
+#include "viscousTerms.H"
 
 namespace Foam
 {
@@ -69,9 +69,9 @@ public:
     //- False for `none`
     virtual bool active() const { return true; }
 
-    //- Add this model's coefficients; the cloud evaluates the pair terms
-    //  (viscousCoeffs.H) in its single momentum pass
-    virtual void addCoeffs(viscousCoeffs& coeffs) const = 0;
+    //- Add this model's coefficients to its own pair term (in its folder;
+    //  viscousTerms.H lists them), which the pair-force pass evaluates
+    virtual void addTerm(viscousTerms& terms) const = 0;
 };
 
 } // End namespace Foam
