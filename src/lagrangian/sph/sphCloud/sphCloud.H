@@ -28,6 +28,7 @@ Description
 
 SourceFiles
     sphCloud.C
+    sphCloudPasses.C
     sphCloudIO.C
 
 \*---------------------------------------------------------------------------*/
