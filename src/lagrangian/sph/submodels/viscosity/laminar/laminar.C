@@ -10,7 +10,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "laminar.H"
-#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,20 +24,13 @@ namespace viscosityModels
 
 Foam::viscosityModels::laminar::laminar(const dictionary& dict)
 :
-    viscosityModel(dict),
-    nu_(keywords::get<scalar>(dict, "nu"))
-{
-    if (nu_ < 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "nu must be >= 0, not " << nu_ << exit(FatalIOError);
-    }
-}
+    kinematicViscosity(dict)
+{}
 
 
 void Foam::viscosityModels::laminar::addTerm(viscousTerms& terms) const
 {
-    terms.get<laminarTerm>().nu += nu_;
+    addNu<laminarTerm>(terms);
 }
 
 

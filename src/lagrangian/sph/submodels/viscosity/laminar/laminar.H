@@ -24,7 +24,7 @@ SourceFiles
 #ifndef viscosityModels_laminar_H
 #define viscosityModels_laminar_H
 
-#include "viscosityModel.H"
+#include "kinematicViscosity.H"
 
 namespace Foam
 {
@@ -33,10 +33,8 @@ namespace viscosityModels
 
 class laminar
 :
-    public viscosityModel
+    public kinematicViscosity
 {
-    const scalar nu_;
-
 public:
 
     TypeName("laminar");

@@ -10,7 +10,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "monaghan2005.H"
-#include "keywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -25,20 +24,13 @@ namespace viscosityModels
 
 Foam::viscosityModels::monaghan2005::monaghan2005(const dictionary& dict)
 :
-    viscosityModel(dict),
-    nu_(keywords::get<scalar>(dict, "nu"))
-{
-    if (nu_ < 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "nu must be >= 0, not " << nu_ << exit(FatalIOError);
-    }
-}
+    kinematicViscosity(dict)
+{}
 
 
 void Foam::viscosityModels::monaghan2005::addTerm(viscousTerms& terms) const
 {
-    terms.get<monaghan2005Term>().nu += nu_;
+    addNu<monaghan2005Term>(terms);
 }
 
 

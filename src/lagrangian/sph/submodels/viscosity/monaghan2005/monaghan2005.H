@@ -27,7 +27,7 @@ SourceFiles
 #ifndef viscosityModels_monaghan2005_H
 #define viscosityModels_monaghan2005_H
 
-#include "viscosityModel.H"
+#include "kinematicViscosity.H"
 
 namespace Foam
 {
@@ -36,10 +36,8 @@ namespace viscosityModels
 
 class monaghan2005
 :
-    public viscosityModel
+    public kinematicViscosity
 {
-    const scalar nu_;
-
 public:
 
     TypeName("monaghan2005");
