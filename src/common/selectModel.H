@@ -30,16 +30,17 @@ Description
 namespace Foam
 {
 
+//- The model modelType of Base's table (a family whose type has a default
+//  read it itself); unknown: FatalIOError naming keyword and the choices
 template<class Base, class... Args>
-autoPtr<Base> selectModel
+autoPtr<Base> selectModelType
 (
     const dictionary& dict,
     const word& family,
+    const word& modelType,
     Args&&... args
 )
 {
-    const word modelType(keywords::get<word>(dict, "type"));
-
     auto cstrIter = Base::dictionaryConstructorTablePtr_->cfind(modelType);
 
     if (!cstrIter.found())
@@ -54,6 +55,23 @@ autoPtr<Base> selectModel
     }
 
     return autoPtr<Base>(cstrIter()(dict, std::forward<Args>(args)...));
+}
+
+
+//- The model named by dict's `type`
+template<class Base, class... Args>
+autoPtr<Base> selectModel
+(
+    const dictionary& dict,
+    const word& family,
+    Args&&... args
+)
+{
+    return selectModelType<Base>
+    (
+        dict, family, keywords::get<word>(dict, "type"),
+        std::forward<Args>(args)...
+    );
 }
 
 } // End namespace Foam

@@ -319,9 +319,10 @@ TEST(keyFrameControl, shapeTermPullsStrayFluidIn)
 // half kernel radius, and towards the tips, cover it. Coverage is the
 // fraction of uniformly random points of the solid within some control
 // particle's support kappa h_c (a Monte Carlo count against the STL's
-// inside test). Measured: rod 0.46 -> 0.97, sphere 0.98 with the nodes alone
-// and with the edges. A
-// negative spacing is refused.
+// inside test). The rod's nodes alone cover under 0.6 of it; with the
+// edges, more particles, and both targets over 0.95 (the sphere's wide
+// slabs are covered by their nodes already). A negative spacing is
+// refused.
 TEST(keyFrameControl, edgeParticlesCoverTheVolume)
 {
     char tmpl[] = "/tmp/controlTests.XXXXXX";
@@ -383,21 +384,21 @@ TEST(keyFrameControl, edgeParticlesCoverTheVolume)
 
 
 // Volume parcels (`parcels n`): a unit ball cut into 60 parcels of about
-// equal volume (the largest under 1.6 times the smallest, measured 1.38;
-// their volumes, 4/3 pi h^3 each, sum to the ball's within 3 %, 2.4 %),
-// whose supports cover it (99 % of random points; 100 %); and between two
-// frames of the same ball, the second moved by (3 0 0), the one-to-one
-// matching is that translation: the control particles move at (3 0 0)
-// m/s to 5 % on average (0.11 m/s; the two meshes differ, so the
-// parcels do a little). Negative counts, or parcels with edgeSpacing, are
-// refused.
+// equal volume (the largest under 1.6 times the smallest; their volumes,
+// 4/3 pi h^3 each, sum to the ball's within 3 %), whose supports cover it
+// (99 % of random points); and between two frames of the same ball, the
+// second moved by (3 0 0), the one-to-one matching is that translation:
+// the control particles move at (3 0 0) m/s to 5 % on average (the two
+// meshes differ, so the parcels do a little). Negative counts, or parcels
+// with edgeSpacing, are refused.
 TEST(keyFrameControl, parcelsCoverTheVolumeAndTransportIt)
 {
     char tmpl[] = "/tmp/controlTests.XXXXXX";
     const fileName dir(mkdtemp(tmpl));
     targetShape::New(dict("type sphere; centre (0 0 0); radius 1;"))->writeSTL(0.05, dir/"ball.stl");
     targetShape::New(dict("type sphere; centre (3 0 0); radius 1;"))->writeSTL(0.05, dir/"moved.stl");
-    const sphFluidState s = blockFluid(2, vector(0.5, 0.5, 0.5), 0.1);
+    // 64 fluid particles: a parcel holds at least one
+    const sphFluidState s = blockFluid(4, vector(0.5, 0.5, 0.5), 0.1);
     const std::string frames =
         " target { type reebGraph; levels 4; frames ({ time 0; surface ball.stl; }"
         " { time 1; surface ball.stl; } { time 2; surface moved.stl; }); } ";

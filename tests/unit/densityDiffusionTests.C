@@ -12,9 +12,9 @@ License
     with free edges, against properties of the continuous operators they
     discretise:
     - molteni is delta h c0 times a Laplacian: on rho = rho0 (1 + a r^2)
-      an inner particle's rate is delta h c0 4 a rho0 (measured within
-      0.55 % at h = 1.5 dx, bound 1.5 %; 2.9 % at 1.3 dx, where the
-      lattice's kernel sums fall short as the gradient's do);
+      an inner particle's rate is delta h c0 4 a rho0, within 1.5 % at
+      h = 1.5 dx (at 1.3 dx the lattice's kernel sums fall short, as the
+      gradient's do);
     - antuono vanishes for any linear density field, at the free edges
       too (its renormalised gradient is exact there), where molteni does
       not;
@@ -24,6 +24,7 @@ License
 
 #include <gtest/gtest.h>
 #include "densityDiffusionModel.H"
+#include "equationOfState.H"
 #include "testLattice.H"
 #include "IStringStream.H"
 
@@ -48,10 +49,11 @@ sphFluidState lattice(const sphKernelTable& W, const Field& f)
 scalarField rate(const word& type, const sphFluidState& s, const vector& g)
 {
     IStringStream is("type " + type + "; delta 0.1;");
-    IStringStream cloud("equationOfState { type linear; rho0 1000; c0 20; }");
+    IStringStream eosIs("type linear; rho0 1000; c0 20;");
+    const autoPtr<equationOfState> eos(equationOfState::New(dictionary(eosIs)));
     const autoPtr<densityDiffusionModel> model
     (
-        densityDiffusionModel::New(dictionary(is), dictionary(cloud))
+        densityDiffusionModel::New(dictionary(is), *eos)
     );
     scalarField drhodt(s.size(), Zero);
     model->addRate(s, g, drhodt);

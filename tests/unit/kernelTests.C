@@ -301,7 +301,7 @@ TEST(Mueller2003, IsPoly6SpikyViscosity)
 // The tabulated copy against the exact kernel. W is compared to 1e-6 of
 // W(0,h); dW/dr and lap W to 5e-6 of their peak: linear interpolation on
 // 2048 intervals is only good to dq^2/8 max|f'''| = 1.8e-6 of the peak for
-// wendlandC2's dW/dr (the header's "about 1e-7 of the peak" is optimistic).
+// wendlandC2's dW/dr.
 // lap W is tested where it is bounded (not spiky's, not the 2D viscosity
 // kernel's). The viscosity kernel's own W is singular at r = 0, so
 // "relative to W(0,h)" has no meaning for it: only its 3D lapW (Mueller's

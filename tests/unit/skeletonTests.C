@@ -417,7 +417,7 @@ TEST_F(skeletonShapes, badInputErrors)
         }
     };
     bad("type reebGraph; surface missing.stl; levels 8;", {"missing.stl", "surface", "no such file"});
-    bad("type reebGraph; surface sphere.stl; levels 0;", {"levels", ">= 1"});
+    bad("type reebGraph; surface sphere.stl; levels 0;", {"levels", "out of range [1, 10000]"});
     bad("type reebGraph; surface sphere.stl; levels 8; direction (0 0 0);", {"direction", "zero"});
     bad("type pathLine; points ((0 0 0));", {"points", "at least 2"});
     bad("type reebGraf; surface sphere.stl; levels 8;", {"reebGraf", "reebGraph", "pathLine"});

@@ -11,8 +11,9 @@ License
 Description
     The Time's own settings that it would use unchecked, checked before
     it reads them: it divides by writeInterval (0: SIGFPE; negative: a run
-    that writes nothing), and a restart from a time written with fewer than
-    6 digits starts from other positions (1 digit: 50 % compression).
+    that writes nothing), and a restart reads the positions back to
+    writePrecision digits, so below 6 it starts from other positions (a
+    column at 1 digit restarts strongly compressed). writePrecision in [6, 30].
 
 \*---------------------------------------------------------------------------*/
 

@@ -19,8 +19,6 @@ const dictionary& controlDict = runTime.controlDict();
 const scalar deltaT0 = keywords::get<scalar>(controlDict, "deltaT");
 const scalar maxDeltaT =
     keywords::getOrDefault<scalar>(controlDict, "maxDeltaT", deltaT0);
-const label reportInterval =
-    keywords::getOrDefault<label>(controlDict, "reportInterval", 1);
 
 // A step at or below minDeltaT (or not a number) means the run has become
 // unstable: stop with the last written time as the last good state
@@ -41,12 +39,6 @@ if (!(minDeltaT >= 0) || minDeltaT >= maxDeltaT)
         << maxDeltaT << "): a step at or below it stops the run as unstable"
         << exit(FatalIOError);
 }
-if (reportInterval < 1)
-{
-    FatalIOErrorInFunction(controlDict)
-        << "reportInterval " << reportInterval << " must be >= 1 (steps)"
-        << exit(FatalIOError);
-}
 
 inputScan::file(runTime.path()/runTime.constant()/(cloudName + "Properties"));
 Info<< "Constructing SPH cloud " << cloudName << nl << endl;
@@ -54,11 +46,6 @@ sphCloud cloud(cloudName, mesh, g.value());
 autoPtr<pressureSolver> solver(pressureSolver::New(cloud));
 solver->describe(Info);
 Info<< endl;
-
-regimeMonitor regime;
-
-// The cloud's `probes` (none: nothing sampled)
-cloudProbes probes(cloud);
 
 // Every keyword given was read by a model: a misspelt or misplaced one is an
 // error naming it, not a setting silently ignored. controlDict also holds
@@ -86,4 +73,3 @@ if (Pstream::master())
     }
     keywords::check(controlDict);
 }
-probes.open();

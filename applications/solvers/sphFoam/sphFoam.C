@@ -27,18 +27,15 @@ Usage
 #include "fvCFD.H"
 #include "sphCloud.H"
 #include "pressureSolver.H"
-#include "progressLine.H"
 #include "safeTimeWrite.H"
 #include "timeCompleteness.H"
 #include "incompleteLatestTimes.H"
 #include "caseLock.H"
 #include "stopSignal.H"
-#include "regimeMonitor.H"
-#include "cloudProbes.H"
+#include "cloudFunctionList.H"
 #include "IFstream.H"
 #include "inputScan.H"
 #include "keywords.H"
-#include "controlModel.H"
 
 int main(int argc, char *argv[])
 {
@@ -64,8 +61,7 @@ int main(int argc, char *argv[])
     // half-way is discarded, incomplete latest times moved aside
     safeTimeWrite::discardUnfinished(args.path());
     if (incomplete.valid()) incomplete->moveAside();
-    progressLine progress(runTime);
-    label step = 0;
+    cloud.functions().open();
 
     Info<< "Starting time loop" << nl << endl;
 
@@ -73,19 +69,15 @@ int main(int argc, char *argv[])
     {
         #include "setDeltaT.H"
         ++runTime;
-        ++step;
 
         solver->step(runTime.deltaTValue());
-        probes.sample();
-
-        #include "report.H"
-        progress.update(step);
-        regime.check(cloud, solver->soundSpeed(), runTime.timeName());
+        cloud.functions().postStep(*solver);
 
         #include "write.H"
     }
 
-    #include "summary.H"
+    solver->summary(Info);
+    cloud.functions().summary(*solver);
     runTime.printExecutionTime(Info);
     Info<< "End\n" << endl;
 

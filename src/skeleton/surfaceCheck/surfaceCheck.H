@@ -12,24 +12,16 @@ Class
     Foam::surfaceCheck
 
 Description
-    The one check that a read targetSurface (already closed, manifold and
-    finite) is a solid's boundary that the readers can trust, with CGAL's
-    Polygon Mesh Processing:
-      - no triangle crosses or touches another triangle of its own shell
-        (PMP::self_intersections), and no triangle is degenerate;
-      - no two shells (connected pieces) intersect or touch;
-      - no shell lies inside another (a cavity, or a piece inside a piece:
-        per-shell Side_of_triangle_mesh at one vertex of the other shell,
-        where the bounding boxes allow it);
-      - with `oneShell`, a single shell.
-    Used by sphInit's `surface` regions and skeletonModel's `surface`
-    (skeletons, key-frame targets, contour kernel lengths), which all
-    accept several disjoint shells.
-
-    Shells are numbered from 0 in the order of their first triangle in the
-    file; triangles from 0 in the file's order (after CGAL's repair drops
-    repeated or degenerate ones, when it does). Each finding gives a point
-    as well.
+    The one check, with CGAL's Polygon Mesh Processing, that a read
+    targetSurface (already closed, manifold and finite) is a solid's
+    boundary the readers can trust: no triangle degenerate or crossing or
+    touching another of its shell (PMP::self_intersections); no two shells
+    intersecting or touching; no shell inside another (Side_of_triangle_mesh
+    at one vertex, where the bounding boxes allow); with `oneShell`, a
+    single shell. Used by sphInit's `surface` regions and skeletonModel's
+    `surface`, which accept several disjoint shells. Findings name shells
+    and triangles from 0 in the file's order (after CGAL's repair drops
+    repeated or degenerate ones) and give a point.
 
 SourceFiles
     surfaceCheck.C (the CGAL code)

@@ -13,25 +13,16 @@ Class
 
 Description
     Crash-safe writing of a time directory: while in scope, everything the
-    case writes (runTime.write(), a cloud's write()) goes to the staging
-    folder <case>/.sphWrite/<time>; commit() then moves it into place with
-    rename(2), so a time directory is complete or absent whatever instant
-    the process is killed at. A time that already exists (sphInit's 0,
-    sphDensity's start time) is merged entry by entry: files by rename,
-    a cloud's folder (lagrangian/<cloud>) replaced as a whole so its
-    fields always belong together.
-
-    Before the rename every staged file is checked (writeCheck: non-empty,
-    ending with OpenFOAM's end divider, fsync'd, folders too): a failed
-    write (a full disk, an I/O error) removes the staged files and stops
-    with a FatalError naming the time, the cause and the file system, so
-    the case keeps its complete times only. In parallel a time is renamed
-    on every processor or on none (a processor whose writer failed
-    part-way stops alone: the others, waiting for it, cannot commit).
-
-    Works by redirecting Time's case name (as processor cases do), so any
-    object written through the Time goes to the staging folder; purgeWrite
-    is done here, after each commit, on the case's own times.
+    case writes goes to the staging folder <case>/.sphWrite/<time> (Time's
+    case name redirected, as processor cases do); commit() checks every
+    staged file (writeCheck) and moves it into place with rename(2), so a
+    time directory is complete or absent whatever instant the process is
+    killed at. An existing time (sphInit's 0, sphDensity's start) is merged
+    entry by entry, a cloud's folder replaced whole. A failed write removes
+    the staged files and stops with a FatalError naming the time, the cause
+    and the file system. In parallel a time is renamed on every processor
+    or on none (one whose write failed stops alone; the others, waiting for
+    it, cannot commit). purgeWrite is done here, after each commit.
 
 SourceFiles
     safeTimeWrite.C

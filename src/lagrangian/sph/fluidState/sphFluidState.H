@@ -113,6 +113,10 @@ public:
         labelList ghostSource;
         vectorField ghostShift;
 
+        //- The ghosts hold their particles' state as it is: cleared by
+        //  changed(), set by a refresh (see syncGhosts)
+        bool ghostsCurrent = false;
+
         //- Another processor's ghosts: their slots and what is sent
         haloExchange halo;
 
@@ -157,6 +161,7 @@ public:
         nFluid = n;
         ghostSource.clear();
         ghostShift.clear();
+        ghostsCurrent = false;
         halo.clear();
         cell.clear();
     }
@@ -196,6 +201,7 @@ public:
     //- The fluid particles alone: every per-particle array cut to nFluid
     void dropGhosts()
     {
+        ghostsCurrent = false;
         halo.clear();
         if (!nGhosts()) return;
         forEachField([this](auto& f) { if (f.size() > nFluid) f.setSize(nFluid); });
@@ -231,6 +237,7 @@ public:
     //  processor pair
     void refreshGhosts()
     {
+        ghostsCurrent = true;
         if (!nGhosts() && !halo.active()) return;
         withFields([this](auto&... f)
         {
@@ -240,6 +247,19 @@ public:
         // Both kinds arrive unshifted
         for (label k = 0; k < nGhosts(); ++k) x[nFluid + k] += ghostShift[k];
         // Not the carried fields: a solver's own state, read per particle
+    }
+
+    //- A particle field was written: the ghosts no longer hold it. Every
+    //  pass or solver that writes one says so, unconditionally (the flag
+    //  must be the same on every processor: a refresh is collective)
+    void changed() { ghostsCurrent = false; }
+
+    //- The one place that decides when the ghosts are refreshed (in
+    //  parallel an exchange): before a pass that reads its neighbours,
+    //  and only when a particle field was written since the last refresh
+    void syncGhosts()
+    {
+        if (!ghostsCurrent) refreshGhosts();
     }
 
     //- Ghosts for the fluid particles (after dropGhosts): source -1 for
@@ -265,6 +285,7 @@ public:
         };
         // Every field in use (a model's own empty ones are skipped)
         forEachField([&](auto& f) { if (f.size() == order.size()) reorder(f); });
+        ghostsCurrent = false;
         xListed.clear();
         hListed.clear();
     }

@@ -93,7 +93,7 @@ void Foam::sphNeighbourhood::update
     if (valid)
     {
         // The ghosts follow their particles
-        s.refreshGhosts();
+        s.syncGhosts();
         return;
     }
 

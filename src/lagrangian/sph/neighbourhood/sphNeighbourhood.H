@@ -79,6 +79,10 @@ public:
     void operator=(const sphNeighbourhood&) = delete;
 
 
+    //- The skin the walls are laid out for before the pressure solver
+    //  sets its own (wcsph 0.1, the implicit solvers 0)
+    static constexpr scalar layoutSkin = 0.1;
+
     //- `neighbourSkin` from dict, default skin (a pressure solver's);
     //  FatalIOError outside [0, 1]. Sets the state's list reach
     void setSkin(const dictionary& dict, const scalar skin, sphFluidState& s);

@@ -17,8 +17,8 @@ License
 #include "shiftingModel.H"
 #include "smoothingLengthModel.H"
 #include "controlModel.H"
-#include "wallReflection.H"
-#include "wallCloudWriter.H"
+#include "patchInteractionModel.H"
+#include "cloudFunctionList.H"
 #include "keywords.H"
 #include "readEnum.H"
 #include "wallSampler.H"
@@ -59,16 +59,15 @@ Foam::sphCloud::sphCloud
     wallMesh_(mesh),
     neighbourhood_(mesh, wallMesh_()),
     shifting_(shiftingModel::New(keywords::optionalDict(dict_, "shifting"))),
-    eulerianOutput_(keywords::getOrDefault<bool>(dict_, "eulerianOutput", false)),
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
-    writeWalls_(keywords::getOrDefault<bool>(dict_, "writeWalls", true)),
     controlSeconds_(0)
 {
-    // The Verlet lists' default skin (a solver that rebuilds every step
-    // sets its own)
-    defaultNeighbourSkin(0.1);
+    // The walls and their grid are laid out for lists this far past the
+    // support (neighbourSkin when given); the pressure solver then sets
+    // the lists' own default skin
+    defaultNeighbourSkin(sphNeighbourhood::layoutSkin);
 
     if (keywords::found(dict_, "damping"))
     {
@@ -137,15 +136,7 @@ Foam::sphCloud::sphCloud
             << " (valid with -parallel: fixed, adaptiveDensity, gradH)"
             << exit(FatalIOError);
     }
-    const scalar restitution = keywords::getOrDefault<scalar>(dict_, "wallRestitution", 0);
-    if (!(restitution >= 0) || restitution > 1)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "wallRestitution " << restitution << " is out of range [0, 1]:"
-            << " the share of the normal speed a particle keeps when it is"
-            << " reflected at a wall (default 0)" << exit(FatalIOError);
-    }
-    walls_.reset(new wallReflection(wallMesh_(), restitution));
+    walls_ = patchInteractionModel::New(dict_, wallMesh_());
 
     smoothingLength_->initialise(state_);
     if (gMin(state_.h) <= 0)
@@ -210,6 +201,8 @@ Foam::sphCloud::sphCloud
         << ", boundary " << boundary_->type()
         << ", smoothingLength " << smoothingLength_->type() << endl;
     shifting_->describe(Info);
+
+    functions_.reset(new cloudFunctionList(*this));
 }
 
 

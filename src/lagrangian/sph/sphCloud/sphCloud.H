@@ -16,7 +16,8 @@ Description
     density `rho0` (a keyword of the fluid; cases that give it only in
     equationOfState still run): it reads and writes the particles, owns the
     submodels chosen by `type` in constant/<cloudName>Properties (kernel,
-    viscosity, boundary, smoothingLength, shifting, control) and offers the
+    viscosity, boundary, smoothingLength, shifting, control,
+    patchInteraction, cloudFunctions) and offers the
     passes of a step to the pressure solver (pressureSolver.H), which
     orders them and owns its own physics (wcsph: equation of state,
     density form, pressure-gradient form, integrator). The SPH loops run
@@ -58,8 +59,8 @@ class boundaryModel;
 class shiftingModel;
 class smoothingLengthModel;
 class controlModel;
-class wallReflection;
-class wallCloudWriter;
+class patchInteractionModel;
+class cloudFunctionList;
 
 class sphCloud
 :
@@ -103,12 +104,10 @@ private:
     autoPtr<boundaryModel> boundary_;
     autoPtr<smoothingLengthModel> smoothingLength_;
     autoPtr<controlModel> control_;
-    autoPtr<wallReflection> walls_;
+    autoPtr<patchInteractionModel> walls_;
 
     //- Particle shifting at the end of each step (`none` by default)
     autoPtr<shiftingModel> shifting_;
-
-    bool eulerianOutput_;
 
     //- Optional settling (dynamic relaxation): velocities decay with time
     //  scale dampingTimeScale_ until dampingEndTime_, so a column released
@@ -120,13 +119,11 @@ private:
     //- Particles found outside the mesh at write times (must stay 0)
     label nLost_;
 
-    //- Write the boundary particles with the fluid (`writeWalls`,
-    //  default true), through wallCloud_, placed at the first write
-    bool writeWalls_;
-    mutable autoPtr<wallCloudWriter> wallCloud_;
-
     //- Wall seconds spent in the control model (its cost, printed)
     scalar controlSeconds_;
+
+    //- What the run reports and writes beside the physics
+    autoPtr<cloudFunctionList> functions_;
 
     //- The carried fields of the particles last stored (those in the
     //  mesh, after a parallel run's migration), written with them
@@ -152,6 +149,8 @@ private:
         //  be used up
         void updateNeighbours(const bool force = false)
         {
+            // A kernel-length model may have written h (its trial lengths)
+            state_.changed();
             neighbourhood_.update(state_, *boundary_.get(), force);
         }
 
@@ -212,8 +211,10 @@ public:
     // Access
 
         const sphFluidState& state() const { return state_; }
-        //- The state, for the pressure solver's own fields (p, U)
-        sphFluidState& fluid() { return state_; }
+        //- The state, for the pressure solver's own fields (p, U); a
+        //  solver that writes one says so (state.changed()) before the
+        //  next pass
+        sphFluidState& fluid() { state_.changed(); return state_; }
         const sphKernel& kernel() const { return *kernel_.get(); }
         const sphKernelTable& kernelTable() const { return *W_.get(); }
         const IOdictionary& dict() const { return dict_; }
@@ -225,6 +226,8 @@ public:
         const smoothingLengthModel& smoothingLength() const { return *smoothingLength_.get(); }
         bool freshStart() const { return fresh_; }
         const controlModel& control() const { return *control_.get(); }
+        const sphNeighbourhood& neighbourhood() const { return neighbourhood_; }
+        cloudFunctionList& functions() { return *functions_.get(); }
         label nDim() const { return state_.nDim; }
         label nLost() const { return returnReduce(nLost_, sumOp<label>()); }
         label nListBuilds() const { return neighbourhood_.nBuilds(); }
@@ -337,24 +340,14 @@ public:
         //- Write the carried fields of the particles stored
         void writeCarried() const;
 
-        //- Write alpha.sph, U.sph and p.sph on the mesh if asked
-        void writeEulerian() const;
-
-        //- The particles' fields, the mesh fields and the control cloud:
-        //  everything a write time holds, written by runTime.write()
+        //- The particles' fields, the control particles' origins and the
+        //  cloud functions' output: everything a write time holds,
+        //  written by runTime.write()
         virtual void writeFields() const;
 
-        //- Write the control particles as the cloud <name>Control
-        //  (positions, U, h) and their starting points as
-        //  uniform/<name>ControlOrigins, if there is control
-        void writeControl() const;
-
-        //- Write the boundary particles the fluid feels as the cloud
-        //  <name>Walls at every write time (positions, the mass each
-        //  stands for, h, and the wall model's pressure, density and wall
-        //  velocity where it has them), so foamToVTK and ParaView show the
-        //  walls, and their pressure, beside the fluid
-        void writeWalls() const;
+        //- The control particles' starting points, which a restart reads,
+        //  as uniform/<name>ControlOrigins, if there is control
+        void writeControlOrigins() const;
 };
 
 } // End namespace Foam

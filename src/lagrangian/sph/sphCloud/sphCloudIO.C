@@ -12,10 +12,8 @@ License
 #include "sphCloud.H"
 #include "sphKernelTable.H"
 #include "controlModel.H"
-#include "wallCloudWriter.H"
-#include "volFields.H"
+#include "cloudFunctionList.H"
 #include "tetIndices.H"
-#include "passiveParticleCloud.H"
 #include "Map.H"
 
 void Foam::sphCloud::storeParticles()
@@ -23,7 +21,7 @@ void Foam::sphCloud::storeParticles()
     clear();
     // The ghosts as the fluid now is (a solver may have set p since), for
     // the mesh fields written with the particles
-    state_.refreshGhosts();
+    state_.syncGhosts();
 
     // The fluid's fields (no ghosts), so a parallel run can move the
     // particles that left this processor's cells since the last list
@@ -102,25 +100,8 @@ void Foam::sphCloud::writeFields() const
 {
     Cloud<sphParticle>::writeFields();
     writeCarried();
-    writeEulerian();
-    writeControl();
-    writeWalls();
-}
-
-
-void Foam::sphCloud::writeWalls() const
-{
-    const sphFluidState& s = state_;
-    if (!writeWalls_ || returnReduce(s.xb.empty(), andOp<bool>())) return;
-    if (!wallCloud_.valid()) wallCloud_.reset(new wallCloudWriter(mesh_, s.xb));
-    HashTable<const scalarField*> scalars;
-    scalars.set("mass", &s.mb);
-    scalars.set("h", &s.hb);
-    scalars.set("p", &s.pb);
-    scalars.set("rho", &s.rhob);
-    HashTable<const vectorField*> vectors;
-    vectors.set("Uw", &s.Uw);
-    wallCloud_->write(name() + "Walls", scalars, vectors);
+    writeControlOrigins();
+    functions_->write();
 }
 
 
@@ -166,100 +147,9 @@ Foam::scalarField& Foam::sphCloud::carried(const word& name)
 }
 
 
-void Foam::sphCloud::writeEulerian() const
-{
-    if (!eulerianOutput_) return;
-
-    // Shepard-normalised SPH interpolation at the cell centres (seed 2.3):
-    // alpha = sum_j V_j W, U = sum_j V_j U_j W / alpha, V_j = m_j/rho_j
-    const volVectorField::Internal& C = mesh_.C();
-    auto field = [&](const word& name, const dimensionSet& dims, auto zero)
-    {
-        using FieldType = GeometricField
-        <
-            decltype(zero), fvPatchField, volMesh
-        >;
-        return tmp<FieldType>::New
-        (
-            IOobject
-            (
-                name, mesh_.time().timeName(), mesh_,
-                IOobject::NO_READ, IOobject::NO_WRITE
-            ),
-            mesh_,
-            dimensioned<decltype(zero)>("zero", dims, zero)
-        );
-    };
-    tmp<volScalarField> talpha = field("alpha." + name(), dimless, scalar(0));
-    tmp<volVectorField> tU = field("U." + name(), dimVelocity, vector::zero);
-    tmp<volScalarField> tp = field("p." + name(), dimPressure, scalar(0));
-    scalarField& alpha = talpha.ref().primitiveFieldRef();
-    vectorField& U = tU.ref().primitiveFieldRef();
-    scalarField& p = tp.ref().primitiveFieldRef();
-
-    const sphFluidState& s = state_;
-    const sphKernelTable& W = *W_;
-    // The particles have moved less than the lists' skin since the sort
-    // (h over all processors: one may own no particles)
-    const scalar reach = s.listKappa*sphNeighbourhood::maxH(s);
-    #pragma omp parallel for schedule(static)
-    for (label celli = 0; celli < mesh_.nCells(); ++celli)
-    {
-        const point& c = C[celli];
-        scalar a = 0, pc = 0;
-        vector Uc(Zero);
-        const auto add = [&](const label j)
-        {
-            const scalar w = s.m[j]/s.rho[j]*W.W(mag(c - s.x[j]), s.h[j]);
-            a += w;
-            Uc += w*s.U[j];
-            pc += w*s.p[j];
-        };
-        // The ghosts too: periodic images and other processors' particles
-        neighbourhood_.forEachNear(s, c, reach, add);
-        alpha[celli] = min(a, scalar(1));
-        if (a > SMALL)
-        {
-            U[celli] = Uc/a;
-            p[celli] = pc/a;
-        }
-    }
-    talpha().write();
-    tU().write();
-    tp().write();
-}
-
-
-void Foam::sphCloud::writeControl() const
+void Foam::sphCloud::writeControlOrigins() const
 {
     if (!control_->active()) return;
-
-    const controlModel& c = *control_;
-    passiveParticleCloud cloud(mesh_, name() + "Control", IDLList<passiveParticle>());
-    DynamicList<label> in;
-    forAll(c.positions(), k)
-    {
-        const label celli = neighbourhood_.findCell(c.positions()[k]);
-        if (celli < 0) continue;
-        cloud.addParticle(new passiveParticle(mesh_, c.positions()[k], celli));
-        in.append(k);
-    }
-    if (in.size() < c.positions().size())
-    {
-        WarningInFunction
-            << c.positions().size() - in.size() << " control particles outside"
-            << " the mesh at time " << mesh_.time().timeName()
-            << " are not written (a restart will not have them)" << endl;
-    }
-    auto write = [&](const word& field, const auto& values)
-    {
-        using T = typename std::decay<decltype(values[0])>::type;
-        IOField<T> f(cloud.fieldIOobject(field, IOobject::NO_READ), Field<T>(values, in));
-        f.write();
-    };
-    cloud.write();
-    write("U", c.velocities());
-    write("h", c.lengths());
 
     // The starting points (one per first-frame node or path particle, not
     // per track), for a restart: in uniform, apart from the cloud's fields
@@ -274,7 +164,7 @@ void Foam::sphCloud::writeControl() const
             IOobject::NO_READ,
             IOobject::NO_WRITE
         ),
-        c.origins()
+        control_->origins()
     );
     origins.write();
 }

@@ -16,7 +16,7 @@ License
 #include "shiftingModel.H"
 #include "smoothingLengthModel.H"
 #include "controlModel.H"
-#include "wallReflection.H"
+#include "patchInteractionModel.H"
 #include "clockValue.H"
 #include "densitySum.H"
 #include "densityRate.H"
@@ -116,7 +116,9 @@ void Foam::sphCloud::estimateDensity(const bool fresh, const bool sumDensity)
         updateNeighbours();
     }
     computeDensity(sumDensity);
-    state_.refreshGhosts();
+    // h and rho are new
+    state_.changed();
+    state_.syncGhosts();
 }
 
 
@@ -159,7 +161,7 @@ void Foam::sphCloud::prepareAccelerations(const bool sumDensity)
 void Foam::sphCloud::correctWalls(const equationOfState* eos, const vector& g)
 {
     // The solver has set p (and eos rho) on the particles: their ghosts too
-    state_.refreshGhosts();
+    state_.syncGhosts();
     if (boundary_->active())
     {
         boundary_->correct(state_, *W_, eos, g);
@@ -173,7 +175,7 @@ void Foam::sphCloud::accelerations
     const pressureGradientForm form
 )
 {
-    state_.refreshGhosts();
+    state_.syncGhosts();
     state_.a = g_;
     if (pressure)
     {
@@ -202,12 +204,14 @@ void Foam::sphCloud::accelerations
     {
         state_.a.replace(state_.emptyDir, 0);
     }
+    state_.changed();
 }
 
 
 void Foam::sphCloud::pressureAccelerations(vectorField& a)
 {
     // The ghosts are as correctWalls left them (the solver's order)
+    state_.syncGhosts();
     a.setSize(state_.size());
     a = Zero;
     // No viscous coefficients: the pair pass sums the pressure term alone
@@ -226,12 +230,13 @@ void Foam::sphCloud::pressureAccelerations(vectorField& a)
 void Foam::sphCloud::kick(const scalar dt)
 {
     sphPasses::kick(state_, dt);
+    state_.changed();
 }
 
 
 void Foam::sphCloud::densityRate(scalarField& drhodt)
 {
-    state_.refreshGhosts();
+    state_.syncGhosts();
     sphPasses::densityRate(state_, *W_, *boundary_, drhodt);
 }
 
@@ -239,6 +244,7 @@ void Foam::sphCloud::densityRate(scalarField& drhodt)
 void Foam::sphCloud::drift(const scalar dt)
 {
     sphPasses::drift(state_, *walls_, dt);
+    state_.changed();
 }
 
 
@@ -259,6 +265,7 @@ void Foam::sphCloud::finishStep(const scalar dt, const scalar lastKick)
     {
         state_.U *= exp(-dt/dampingTimeScale_);
     }
+    state_.changed();
     if (mesh_.time().writeTime())
     {
         storeParticles();
@@ -274,4 +281,5 @@ void Foam::sphCloud::shift(const scalar dt)
     vectorField dr;
     shifting_->shifts(state_, *W_, dt, rho0_, boundary_->active(), dr);
     sphPasses::displace(state_, *walls_, dr);
+    state_.changed();
 }

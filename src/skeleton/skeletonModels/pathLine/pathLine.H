@@ -17,7 +17,7 @@ Description
     tangent; consecutive nodes joined. The path is the polyline through
     `points`, or with `spline true` OpenFOAM's Catmull-Rom spline through
     them (sampled 64 times per segment, so arc lengths are those of a fine
-    polyline: within 1e-4 of the curve's for smooth paths).
+    polyline).
 
         skeleton
         {

@@ -12,7 +12,7 @@ Namespace
     Foam::sectionDepth
 
 Description
-    A Reeb-graph node's interior point (reebGraph's `placement deepest`):
+    A Reeb-graph node's interior point (reebGraph's `nodePlacement inside`):
     the point of the node's mid-plane cross-section, inside its loops and
     the surface, that is deepest in the surface near the section's
     centroid.

@@ -16,10 +16,10 @@ Description
     (CGAL_ALLOCATOR there): a bump allocator over one reserved address
     range. The mesher orders its queues by cell and vertex addresses, so
     with the heap's addresses the same dictionary meshed differently with
-    the case's path (measured: three facets orders, three different STL
-    files, in three folders). Here every mesh's objects lie in allocation
-    order from the range's start, so the same input gives the same
-    surface. Freed memory is reused only by rewind(), between meshes.
+    the case's path (another STL in another folder). Here every mesh's
+    objects lie in allocation order from the range's start, so the same
+    input gives the same surface. Freed memory is reused only by rewind(),
+    between meshes.
 
 \*---------------------------------------------------------------------------*/
 

@@ -22,7 +22,7 @@ void Foam::sphPasses::kick(sphFluidState& s, const scalar dt)
 void Foam::sphPasses::drift
 (
     sphFluidState& s,
-    const wallReflection& walls,
+    const patchInteractionModel& walls,
     const scalar dt
 )
 {
@@ -40,7 +40,7 @@ void Foam::sphPasses::drift
 void Foam::sphPasses::displace
 (
     sphFluidState& s,
-    const wallReflection& walls,
+    const patchInteractionModel& walls,
     const vectorField& dr
 )
 {

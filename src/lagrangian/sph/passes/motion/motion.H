@@ -13,8 +13,8 @@ Function
 
 Description
     The motion passes of the fluid particles: kick (v += dt a), drift
-    (x += dt v) and displace (x += dr, a shift), the last two reflected
-    where they would cross a wall (wallReflection).
+    (x += dt v) and displace (x += dr, a shift), the last two corrected
+    at the walls by the patch interaction (reflect: no crossing).
 
 SourceFiles
     motion.C
@@ -25,7 +25,7 @@ SourceFiles
 #define motion_H
 
 #include "sphFluidState.H"
-#include "wallReflection.H"
+#include "patchInteractionModel.H"
 
 namespace Foam
 {
@@ -35,11 +35,11 @@ namespace sphPasses
 //- v += dt a
 void kick(sphFluidState& s, const scalar dt);
 
-//- x += dt v, reflected at the walls (U too)
-void drift(sphFluidState& s, const wallReflection& walls, const scalar dt);
+//- x += dt v, through the patch interaction (reflect: U too)
+void drift(sphFluidState& s, const patchInteractionModel& walls, const scalar dt);
 
-//- x += dr, reflected at the walls (U untouched: a shift is no motion)
-void displace(sphFluidState& s, const wallReflection& walls, const vectorField& dr);
+//- x += dr, through the patch interaction (U untouched: a shift is no motion)
+void displace(sphFluidState& s, const patchInteractionModel& walls, const vectorField& dr);
 
 } // End namespace sphPasses
 } // End namespace Foam

@@ -17,21 +17,16 @@ Description
         psi_b  = rho0 / sum_k W(x_b - x_k)        (k: boundary particles)
         rho_i += sum_b psi_b W_ib
         a_i   -= sum_b psi_b p_i/rho_i^2 grad W_ib
-    so unevenly sampled walls still push back evenly. Free-slip, or with
-    `slip noSlip` a viscous force with the boundary particles (psi_b for
-    m_b, rho0 for rho_b, the wall's own velocity for v_b:
-    boundaryParticleModel), as Akinci et al. couple friction through the
-    same particles.
+    so unevenly sampled walls still push back evenly. One layer with
+    Akinci's psi stands for a whole kernel's worth of fluid (a lattice
+    particle by the wall starts far over-dense: src/lagrangian/sph/README.md,
+    "Walls"), so psi is scaled to give exactly rho0 to a rest lattice by a
+    flat wall (restCalibration, from the kernel) or by `psiFactor`. With
+    `slip noSlip` the boundary particles enter the viscous term (psi_b for
+    m_b, rho0 for rho_b, the wall's velocity: boundaryParticleModel).
 
-    One layer with Akinci's psi stands for a whole kernel's worth of fluid:
-    a lattice particle half a spacing from the wall would start 50 %
-    over-dense (2D, Wendland C2, h = 1.3 dx) and the column would explode.
-    psi is therefore scaled by the factor that gives exactly rho0 to a rest
-    lattice by a flat wall (restCalibration, computed from the kernel), or
-    by psiFactor if the dictionary gives one.
-
-    Dictionary: spacing (default: the fluid particle spacing), psiFactor,
-    slip (default freeSlip).
+        boundary { type akinci2012; slip freeSlip; }    // or noSlip
+        // optional: spacing (default the fluid's), psiFactor (computed)
 
 SourceFiles
     akinci2012.C

@@ -15,21 +15,14 @@ Description
     The part every boundary model with boundary particles shares: the
     `spacing` keyword (default: the fluid spacing), placing the particles
     (sorted on their own grid, h = the fluid's largest), a memory estimate
-    before they are sampled, and finding the
-    fluid's wall neighbours, and the slip condition:
-        slip    freeSlip;   // or noSlip
-    freeSlip (default: every case before the keyword ran so, and at
-    water's viscosity the wall's shear layer is far thinner than a
-    particle) leaves the walls out of the viscous term. noSlip adds the
+    before they are sampled, finding the fluid's wall neighbours, and the
+    slip condition, `slip freeSlip;` (default: at water's viscosity the
+    wall's shear layer is far thinner than a particle) or `noSlip`, the
     laminar (Morris) term with each boundary particle,
         a_i += m_b nu (1/rho_i + 1/rho_b) (r_ib . grad W_ib)/(r_ib^2 + 0.01 h^2) (v_i - v_b),
-    v_b the model's dummyVelocity (adami2012: the fluid's velocity
-    extrapolated to the dummy particle and mirrored about the wall's,
-    2 u_w - sum_f v_f W_bf/sum_f W_bf, Adami, Hu & Adams 2012; akinci2012:
-    the wall's own, the particles lying on the wall), rho_b its density
-    (rho0 where the model has none). It needs laminar viscosity.
-    akinci2012 and adami2012 differ only in where the particles go and
-    how they push.
+    v_b the model's dummyVelocity (adami2012, Adami, Hu & Adams 2012:
+    2 u_w - sum_f v_f W_bf/sum_f W_bf; akinci2012: the wall's own), rho_b
+    its density (rho0 where it has none). noSlip needs laminar viscosity.
 
 SourceFiles
     boundaryParticleModel.C

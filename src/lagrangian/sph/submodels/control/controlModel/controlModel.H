@@ -12,71 +12,36 @@ Class
     Foam::controlModel
 
 Description
-    Base of the skeletal control models (doc/method.md section 3, seed 2.3 and
-    4.3), selected by `control { type <name>; }` in the cloud's dictionary
-    (absent: none, which costs nothing). A derived model chooses the
-    control particles and says where they are and how fast they move at
-    time t; this class applies them to the fluid, one mechanism for all:
-
-        w_ic = W(|x_i - x_c|, h_c)/W(0, h_c)          (normalised weights)
-      force (`interpretation force`), added to the accelerations:
-        a_i += alpha sum_c k_c w_ic (x_c - x_i)/|x_c - x_i|
-             + beta  sum_c w_ic (v_c - v_i)
-        with k_c = 1 - min(1, rho_c/rho0) when `coverage yes` (Thuerey et
-        al. 2006: a control particle already filled with fluid pulls no
-        more), rho_c = sum_i m_i W(|x_i - x_c|, h_c); else k_c = 1;
-      velocity (`interpretation velocity`), after each step:
-        v_i <- (1 - s_i) v_i + s_i vbar_i,
-        s_i = min(1, strength sum_c w_ic),  vbar_i = sum_c w_ic v_c / sum_c w_ic.
-      With `keepForces yes` the blend is towards vbar_i + k (a_i - g), k
-      the part of the step's last acceleration the blend would otherwise
-      wipe out (leapfrog's closing half kick, dt/2; 0 for the implicit
-      solvers, whose pressure acts at the start of the next step): the
-      fluid's own forces (pressure, viscosity) and the shape term still
-      push on fluid that the control holds fully, which otherwise only the
-      next step's opening half kick reaches; gravity does not, as the
-      control holds the fluid up like a mould.
-    `coarse yes` puts the kernel-smoothed velocity (Shepard, over the
-    fluid neighbours) in place of v_i in both, so control steers the coarse
-    flow and the small-scale motion v_i - vsmooth_i survives.
-
-    Control particles are not fluid: they carry no mass and take no part
-    in the SPH sums, so control changes the fluid only through the terms
-    above (and `none` leaves a run bit for bit as it was). Each starts at
-    the fluid particle nearest to its model's first target point (seed
-    4.3). Their kernel lengths h_c (`length`) follow the seed's pairing
-    of control and kernel length, contour and density (4.2, 4.5):
-      fixed           h_c = `h` (default twice the fluid's mean h at the
-                      start);
-      contour         keyFrame: the kernel fits its node's level contour
-                      (skeleton::contourWeight; `h` where a node has none);
-                      pathLine: `h` (a path has no contour);
-      contourDensity  (the default) the contour length h0_c times the
-                      density weight w_d = (rho_c/rho_g)^(-epsilon), rho_c
-                      the fluid's density at the control particle summed
-                      at h0_c, rho_g the fluid's mean density, clamped to
-                      [h0_c/stretch, h0_c stretch]: a control particle
-                      ahead of the fluid reaches further for it, one
-                      buried in it keeps its length.
-    They are written as a second cloud, `<cloud>Control`
-    (positions, U, h), which ParaView shows with the fluid, and their
-    starting points as <time>/uniform/<cloud>ControlOrigins, which a
-    restart reads back.
+    Base of the skeletal control models (Thuerey et al. 2006; seed 2.3,
+    4.3; doc/method.md section 3), `control { type <name>; }` (absent:
+    none, so a run is bit for bit the plain one). A model says where its
+    control particles are and how fast they move at t; this class applies
+    them, with w_ic = W(|x_i - x_c|, h_c)/W(0, h_c):
+      force:    a_i += alpha sum_c k_c w_ic (x_c - x_i)/|x_c - x_i|
+                     + beta sum_c w_ic (v_c - v_i),
+                k_c = 1 - min(1, rho_c/rho0) with `coverage` (a filled
+                control particle pulls no more), else 1;
+      velocity: v_i <- (1 - s_i) v_i + s_i vbar_i,
+                s_i = min(1, strength sum_c w_ic).
+    w_d = (rho_c/rho_g)^(-epsilon) scales the contour length h0_c
+    (`length contourDensity`). Control particles carry no mass and enter
+    no SPH sum. keepForces, coarse and the lengths h_c in full:
+    src/lagrangian/sph/README.md, "Control".
 
         control
         {
             type            pathLine;   // none pathLine keyFrame
             interpretation  force;      // force velocity
-            attraction      20;         // alpha [m/s^2]
-            velocityGain    10;         // beta [1/s]
-            strength        0.5;        // velocity: s scale
-            keepForces      no;         // velocity: the blend keeps the last half kick
+            attraction      20;         // alpha [m/s^2]; default 0
+            velocityGain    10;         // beta [1/s]; default 0
+            strength        0.5;        // velocity: s scale; default 0
             coverage        yes;
-            coarse          no;
-            h               0.01;       // control kernel length
+            keepForces      no;         // velocity: keep the last kick
+            coarse          no;         // Shepard-smoothed v_i in place of v_i
             length          contourDensity; // fixed contour contourDensity
-            epsilon         0.5;        // w_d exponent in [0, 1]; default 1/d
-            stretch         2;          // h_c within [h0_c/2, 2 h0_c]
+            h               0.01;       // fixed; default 2 x the fluid's mean h
+            epsilon         0.5;        // w_d's exponent; default 1/d
+            stretch         2;          // h_c in [h0_c/stretch, stretch h0_c]
         }
 
 SourceFiles

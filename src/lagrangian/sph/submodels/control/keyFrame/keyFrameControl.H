@@ -14,67 +14,29 @@ Class
 Description
     Object-guiding control (seed 2.3, 4.3): the fluid takes the shapes of
     key frames, closed surfaces with times, each with its own skeleton
-    (skeletonSequence: `target` holds the skeleton model's settings and the
-    frames). The control particles start at the fluid particles nearest to
-    the first frame's nodes (`nodes all`, default, or `critical`: end,
-    split, merge) and move in straight lines, at constant speed, from the
-    nodes of frame n to those of frame n+1 between the frames' times.
-
-    Matching (our rule; the seed's predecessor could not match frames with
-    different node counts): between frames with M and K nodes, the
-    max(M, K) tracks are the minimum-cost assignment (Hungarian method,
-    cost the squared distance) in which every node of both frames is used:
-      - M >= K (merge): every control particle gets a node of frame n+1,
-        every node of frame n+1 at least one particle; particles that
-        share a node merge into one on arrival;
-      - M < K (split): every node of frame n+1 gets a particle of frame n,
-        every particle at least one node; a particle split into copies at
-        frame n's time.
-    (Nodes are repeated as columns, the repeats costing a constant extra,
-    so the first copy of each is always taken first.)
-
-    `edgeSpacing s` (default 0: nodes only) adds control particles along
-    every skeleton edge, s kernel radii apart (the smaller end's kappa h),
-    their lengths interpolated between the edge's nodes, and beyond each
-    end node towards the tip, sized by their depth inside the target, so
-    that the kernels' union covers the target between and beyond the
-    nodes as well; they are matched with the nodes by the same rule.
-
-    `parcels n` (default 0: the skeleton's nodes) puts the control
-    particles on the frames' volumes instead: each frame cut into n parcels
-    of about equal volume (volumeParcels.H), a control particle at each
-    parcel's centroid with h = the parcel's equivalent radius, and frame
-    n's parcels matched one to one with frame n+1's by the same
-    minimum-cost rule, which for equal counts of equal volumes is a
-    transport of the fluid's volume: fluid that fills a part of one frame
-    is carried to where the next frame needs it.
-
-    A control particle's kernel length fits its node's level contour: h_c
-    = mean(rho_k)/kappa (skeleton::contourWeight, the contour model's
-    w_c R), interpolated along the track, then (by default) scaled by
-    the density weight (controlModel, `length`); `length fixed` takes `h`
-    instead, as do nodes without contours (default 2 x the fluid's mean h).
+    (skeletonSequence). Control particles start at the fluid particles
+    nearest to the first frame's nodes and move in straight lines, at
+    constant speed, to the next frame's nodes between the frames' times.
+    Matching (ours): between frames of M and K nodes, max(M, K) tracks,
+    the minimum-cost assignment (Hungarian method, squared distances) that
+    uses every node of both frames: particles merge on arrival (M > K) or
+    split at frame n's time (M < K); nodes are repeated as columns at a
+    constant extra cost, so each node's first copy is taken first. h_c fits
+    the node's level contour, mean(rho_k)/kappa (skeleton::contourWeight),
+    interpolated along the track (controlModel's `length`). Edge particles,
+    volume parcels, the rule in full: src/lagrangian/sph/README.md, "Control".
 
         control
         {
-            type    keyFrame;
-            target
-            {
-                type    reebGraph;
-                levels  8;
-                frames
-                (
-                    { time 0;   surface sphere.stl; }
-                    { time 0.5; surface torus.stl; }
-                );
-            }
-            nodes           all;
-            edgeSpacing     0.5;        // kernel radii; 0: nodes only
-            parcels         0;          // n > 0: n volume parcels per frame
-            shape           { attraction 20; falloff 0.01; } // targetPull.H
-            interpretation  force;
-            attraction      20;
-            velocityGain    10;
+            type        keyFrame;
+            target      { type reebGraph; levels 8; frames
+                          ( { time 0; surface sphere.stl; }
+                            { time 0.5; surface torus.stl; } ); }
+            nodes       all;        // or critical (end, split, merge)
+            edgeSpacing 0;          // kernel radii on the edges; 0: nodes
+            parcels     0;          // n > 0: n equal-volume parcels a frame
+            shape       { attraction 20; falloff 0.01; }    // targetPull.H
+            // and controlModel's keywords (interpretation, attraction, ...)
         }
 
 SourceFiles

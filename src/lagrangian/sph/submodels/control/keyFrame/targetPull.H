@@ -12,28 +12,21 @@ Class
     Foam::targetPull
 
 Description
-    The key-frame control's shape term (`shape { attraction 20; falloff
-    0.01; }` in `control`): fluid outside the current target is pulled back
-    along the target's signed-distance gradient,
+    The key-frame control's shape term (Thuerey et al. 2006's bounded
+    attraction; Shi & Yu 2005's shape potential): fluid outside the target
+    is pulled back along the signed distance's gradient,
+        a_i -= attraction min(phi_i/falloff, 1) grad(phi)_i/|grad(phi)_i|,
+    phi (positive outside) blended between the two key frames about t,
+    (1 - w) phi_n + w phi_n+1, as the skeletons are. Nothing acts inside
+    and the pull is capped, so it gathers stray fluid without squeezing.
+    Each frame's exact phi_n is kept per particle and refreshed (in
+    parallel) only once the particle has moved more than max(|phi|/2,
+    falloff/4) or the frame pair changed; in between it is extrapolated
+    along its stored gradient (a signed distance changes no faster than
+    the particle moves), and the inside test is skipped while the particle
+    has moved less than |phi_n|.
 
-        a_i -= attraction min(phi_i/falloff, 1) grad(phi)_i / |grad(phi)_i|,
-
-    phi the signed distance (positive outside) blended between the two key
-    frames about t, (1 - w) phi_n + w phi_n+1 as the skeletons are. Inside
-    the target (phi <= 0) nothing acts, and the pull is capped at
-    `attraction` from `falloff` out, so it gathers stray fluid without
-    squeezing what is already in place (Thuerey et al. 2006's bounded
-    attraction; Shi & Yu 2005's shape potential).
-
-    Cost: each frame's exact phi_n (a distance and an inside query on its
-    surface tree) is kept per particle and refreshed only when the
-    particle has moved more than max(|phi|/2, falloff/4) since, or the
-    pair of frames changed; in between each is extrapolated along its
-    stored gradient (a signed distance changes at most as fast as the
-    particle moves) and the two are blended at the current w, so the
-    blend itself needs no query. A refresh skips the inside test while the
-    particle has moved less than its last |phi_n| (the sign cannot have
-    changed). Refreshes run in parallel.
+        shape { attraction 20; falloff 0.01; }   // in control; both required
 
 SourceFiles
     targetPull.C

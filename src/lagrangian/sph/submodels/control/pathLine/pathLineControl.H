@@ -13,29 +13,22 @@ Class
 
 Description
     Path-defining control (seed 2.3, 4.3): the control particles follow a
-    user path. The path is the polyline through `points`, or OpenFOAM's
-    Catmull-Rom spline through them (`spline yes`), as the skeleton
-    library's pathLine. Its arc length s(t) advances at `speed` from
-    `startTime` (default 0), or through the given arrival `times`, one per
-    point (increasing); the control particles stop at the path's end.
-
-    The control particles are the `particles` fluid particles (default 1)
-    nearest to the path's first point at the start; each then moves
-    rigidly with the path: x_c(t) = origin_c + p(s(t)) - p(0), with
-    velocity ds/dt times the path's unit tangent. So a blob whose centre
-    sits on the path's start is carried along it; the force or velocity
-    interpretation (controlModel) drags the fluid with them.
+    user path, the polyline through `points` or OpenFOAM's Catmull-Rom
+    spline through them (`spline yes`), as the skeleton library's pathLine.
+    Its arc length s(t) advances at `speed` from `startTime` (default 0),
+    or through arrival `times`, one per point; at the end it stops. The
+    `particles` fluid particles (default 1) nearest to the first point
+    start the control particles, which then move rigidly with the path,
+    x_c(t) = x_c(0) + p(s(t)) - p(0), at ds/dt along its tangent.
 
         control
         {
             type        pathLine;
             points      ((0.1 0.1 0) (0.2 0.25 0) (0.3 0.1 0));
-            spline      yes;
+            spline      yes;            // default no
             speed       0.5;            // or: times (0 0.4 0.8);
             particles   5;
-            interpretation  force;
-            attraction  20;
-            velocityGain 10;
+            // and controlModel's keywords (interpretation, attraction, ...)
         }
 
 SourceFiles

@@ -49,9 +49,9 @@ public:
 
     TypeName("deltaSPH");
 
-    deltaSPH(const dictionary& dict, const dictionary& eosDict)
+    deltaSPH(const dictionary& dict, const equationOfState& eos)
     :
-        densityDiffusionModel(dict, eosDict)
+        densityDiffusionModel(dict, eos)
     {}
 
     virtual void addRate

@@ -24,10 +24,11 @@ namespace Foam
 Foam::densityDiffusionModel::densityDiffusionModel
 (
     const dictionary& dict,
-    const dictionary& eosDict
+    const equationOfState& eos
 )
 :
-    delta_(keywords::getOrDefault<scalar>(dict, "delta", 0.1))
+    delta_(keywords::getOrDefault<scalar>(dict, "delta", 0.1)),
+    eos_(eos)
 {
     if (delta_ <= 0 || delta_ > 1)
     {
@@ -35,17 +36,13 @@ Foam::densityDiffusionModel::densityDiffusionModel
             << "delta " << delta_ << " is out of range (0, 1] (0.1 in"
             << " Molteni & Colagrossi 2009 and after)" << exit(FatalIOError);
     }
-    if (!eosDict.empty())
-    {
-        eos_ = equationOfState::New(eosDict);
-    }
 }
 
 
 Foam::autoPtr<Foam::densityDiffusionModel> Foam::densityDiffusionModel::New
 (
     const dictionary& dict,
-    const dictionary& cloudDict
+    const equationOfState& eos
 )
 {
     // Absent: none (a dictionary without a type is refused by the keyword
@@ -53,11 +50,7 @@ Foam::autoPtr<Foam::densityDiffusionModel> Foam::densityDiffusionModel::New
     dictionary none;
     none.add("type", word("none"));
     const dictionary& d = keywords::found(dict, "type") ? dict : none;
-    const dictionary& eosDict =
-        keywords::get<word>(d, "type") == "none"
-      ? dictionary::null
-      : keywords::subDict(cloudDict, "equationOfState");
-    return selectModel<densityDiffusionModel>(d, "densityDiffusion", eosDict);
+    return selectModel<densityDiffusionModel>(d, "densityDiffusion", eos);
 }
 
 
@@ -106,8 +99,8 @@ void Foam::densityDiffusionModel::addPairTerms
 ) const
 {
     const label n = s.size();
-    const scalar c0 = eos_->c0();
-    const scalar rho0 = eos_->rho0();
+    const scalar c0 = eos_.c0();
+    const scalar rho0 = eos_.rho0();
     const bool gradient = G.size() >= n;
 
     // Hydrostatic density of each particle below the fluid's highest point
@@ -124,7 +117,7 @@ void Foam::densityDiffusionModel::addPairTerms
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
-            rhoH[i] = eos_->density(rho0*((g & s.x[i]) - top)) - rho0;
+            rhoH[i] = eos_.density(rho0*((g & s.x[i]) - top)) - rho0;
         }
         s.toGhosts(rhoH);
     }

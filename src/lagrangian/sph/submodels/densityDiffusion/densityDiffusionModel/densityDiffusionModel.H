@@ -13,25 +13,20 @@ Class
 
 Description
     Base class of the delta-SPH density diffusion added to the continuity
-    equation (`density continuity` only), selected by
-
-        densityDiffusion { type none|molteni|antuono|fourtakas; delta 0.1; }
-
-    Every model adds, over fluid pairs,
-
+    equation (`density continuity` only; walls take no part, as
+    DualSPHysics), over fluid pairs:
         D_i = delta c0 sum_j h_ij V_j psi_ij . grad_i W_ij,
         psi_ij = 2 (rho_j - rho_i - rhoH_ji) x_ji/|x_ij|^2 - (G_i + G_j)
+    G a renormalised density gradient (antuono; else zero), rhoH the
+    equation of state's hydrostatic density difference (fourtakas; else
+    zero), which keeps a column's hydrostatic density. Fourtakas et al.
+    write it per pair, rho(rho0 g . x_ji) - rho0; here rhoH_j - rhoH_i,
+    rhoH_i the density at the hydrostatic pressure below the fluid's top:
+    equal to second order in p/B, one equation-of-state call a particle
+    instead of a pow() per pair.
 
-    and differs in two choices: G, a renormalised density gradient
-    (antuono; zero otherwise), and rhoH, the hydrostatic density
-    difference of the fluid's equation of state (fourtakas; zero
-    otherwise), which stops the diffusion from flattening a column's
-    hydrostatic density. Fourtakas et al. write it rho(rho0 g . x_ji) -
-    rho0 per pair; here it is rhoH_j - rhoH_i with rhoH_i the density at
-    the hydrostatic pressure below the fluid's highest point, equal to
-    second order in p/B and one equation-of-state call a particle (the
-    pair form's pow() per pair made a WCSPH step 3.8x slower). Walls take
-    no part (as DualSPHysics).
+        densityDiffusion { type none; delta 0.1; }
+                            // none molteni antuono fourtakas (deltaSPH.H)
 
 SourceFiles
     densityDiffusionModel.C
@@ -58,7 +53,8 @@ protected:
     const scalar delta_;
 
     //- The fluid's equation of state: c0, and rhoH for fourtakas
-    autoPtr<equationOfState> eos_;
+    //- The solver's equation of state (rho0, c0, the hydrostatic density)
+    const equationOfState& eos_;
 
     //- Renormalised gradients G_i: sum_j V_j (rho_j - rho_i) L_i grad_i W_ij,
     //  L_i the inverse of sum_j V_j grad_i W_ij x_ji (antuono)
@@ -83,17 +79,17 @@ public:
         autoPtr,
         densityDiffusionModel,
         dictionary,
-        (const dictionary& dict, const dictionary& eosDict),
-        (dict, eosDict)
+        (const dictionary& dict, const equationOfState& eos),
+        (dict, eos)
     );
 
-    densityDiffusionModel(const dictionary& dict, const dictionary& eosDict);
+    densityDiffusionModel(const dictionary& dict, const equationOfState& eos);
 
     //- `type none` when the dictionary is empty or absent
     static autoPtr<densityDiffusionModel> New
     (
         const dictionary& dict,
-        const dictionary& cloudDict
+        const equationOfState& eos
     );
 
     virtual ~densityDiffusionModel() = default;

@@ -37,9 +37,9 @@ public:
 
     TypeName("none");
 
-    none(const dictionary& dict, const dictionary& eosDict)
+    none(const dictionary& dict, const equationOfState& eos)
     :
-        densityDiffusionModel(dict, eosDict)
+        densityDiffusionModel(dict, eos)
     {}
 
     virtual bool active() const { return false; }

@@ -13,10 +13,11 @@ Class
 
 Description
     Tabulated copy of a kernel for the hot loops: W, dW/dr and lap W at h = 1
-    sampled on q in [0, kappa] and interpolated linearly, then scaled by
-    powers of h. Inline and free of virtual calls; accurate to about 1e-7 of
-    the peak with the default 2048 intervals. Pairs see the same table entry
-    from both sides, so pair forces stay exactly antisymmetric.
+    sampled on q in [0, kappa] (2048 intervals by default) and interpolated
+    linearly, then scaled by powers of h: inline, free of virtual calls,
+    within dq^2/8 max|f''| of each sampled f (tested: kernelTests.C). Pairs
+    see the same table entry from both sides, so pair forces stay exactly
+    antisymmetric.
 
     A pair of lengths h_i, h_j is symmetrised one of two ways (the cloud's
     `kernelSymmetrisation`): meanLength, W(r, (h_i + h_j)/2) (seed eq.

@@ -49,9 +49,9 @@ Foam::implicitSolver::implicitSolver
     iteration_(readEnum(iterationNames, "iteration", dict, iterationForm::projected)),
     relaxation_
     (
-        dict.getOrDefault<scalar>
+        keywords::getOrDefault<scalar>
         (
-            "relaxation",
+            dict, "relaxation",
             iteration_ == iterationForm::monotone ? 1
           : cloud.state().nDim == 3 ? 0.25 : 0.5
         )
@@ -219,11 +219,13 @@ void Foam::implicitSolver::applyPressure
 {
     sphFluidState& s = cloud_.fluid();
     s.p = dp;
+    s.changed();
     cloud_.correctWalls(nullptr, Zero);
     cloud_.pressureAccelerations(ap_);
     const label n = s.size();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i) s.U[i] += dt*ap_[i];
+    s.changed();
 }
 
 
@@ -347,6 +349,7 @@ void Foam::implicitSolver::step(const scalar dt)
     computeFactor();
     s.p = *pDensity_;
     if (pDivergence_) s.p += *pDivergence_;
+    s.changed();
     // Shifted on the step's fresh lists; the next solves start from the
     // density and factors before the shift. Summing them again at the
     // shifted positions was tried: it costs a density pass and the

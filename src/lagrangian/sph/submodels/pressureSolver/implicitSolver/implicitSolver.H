@@ -12,65 +12,40 @@ Class
     Foam::implicitSolver
 
 Description
-    The incompressible pressure solvers' common part (dfsph, iisph): a
-    step of dt starts at a state whose neighbours, density and diagonal
-    alpha_i are known:
-        [divergence solve on v (dfsph)]; a = non-pressure accelerations
-        (gravity, viscosity, control); v* = v + dt a; density solve on v*;
-        x += dt v; neighbours, h, density, alpha at the new x.
-    Each solve iterates on the pressure p with the diagonal of the
-    pressure Poisson equation,
+    The incompressible pressure solvers' common part (dfsph: Bender &
+    Koschier 2015, 2017; iisph: Ihmsen et al. 2014). A step: [divergence
+    solve on v (dfsph)]; a = non-pressure accelerations; v* = v + dt a;
+    density solve on v*; x += dt v; neighbours, h, density, alpha at x.
+    Each solve is Jacobi on the pressure Poisson equation, p_i += omega e_i
+    alpha_i/dt^2 (p_i >= 0), e_i the predicted compression (or dt Drho_i/Dt),
         alpha_i = rho_i^2/(|sum_j m_j gradW_ij + sum_b m_b gradW_ib|^2
                            + sum_j m_i m_j |gradW_ij|^2)
-    (DFSPH's factor, whose last sum is sum_j |m_j gradW_ij|^2 for equal
-    masses; IISPH's a_ii, Ihmsen et al. 2014, is the same sum once its
-    d_ii and d_ji are written out): the predicted error e_i
-    (rho_i + dt Drho_i/Dt - rho0, or dt Drho_i/Dt for the divergence)
-    changes p_i by omega e_i alpha_i/dt^2, kept p_i >= 0. `iteration
-    projected` (default; omega 0.5 in 2D, 0.25 in 3D: on a full lattice
-    at h 1.3 dx the largest eigenvalue of alpha A is 2.6 in 2D and 4.2 in
-    3D, so Jacobi diverges above omega 0.77 and 0.48; 0.61 and 0.33 at
-    1.5 dx, tests/analysis/jacobiBound.py): where p_i > 0 the error counts both
-    ways, so too much pressure relaxes; elsewhere only compression.
-    `iteration monotone` (omega 1, SPlisHSPlasH's DFSPH): only compression
-    counts, so p only grows within a solve: about half the iterations and
-    a fifth of the peak compression in a dam break, but a column at rest
-    keeps a few per cent too much pressure. Then v += dt a_p(dp)
-    with the cloud's pressure pass (the kernels and wall terms WCSPH uses;
-    adami2012's wall pressure is extrapolated from dp without the
-    body-force term). Applying dp and summing the density rate again is
-    IISPH's d_ij expansion of the same product, in two pair passes. A
-    solve stops when the mean remaining error over the fluid, over rho0,
-    is within the tolerance (after at least 2 density and 1 divergence
-    iterations), or at maxIterations. Each solve starts from half its last
-    step's pressure (warm start). A particle whose density is below
-    divergenceDensity rho0 (a splash or the free surface: its kernel is
-    not full) takes no part in the divergence solve, as SPlisHSPlasH
-    skips particles with fewer than 20 (3D) or 7 (2D) neighbours, about
-    0.6 of a full kernel at its h: its Drho/Dt is not the fluid's
-    divergence, and a few neighbours at the edge of its support give it a
-    diagonal large enough to blow a velocity-controlled ball apart
-    (keyFrame3D). The particles' p is the sum of the
-    solves' pressures, the pressure the step applied; the parts are
-    carried fields (pDensity, pDivergence), written and read on restart,
-    so a restart continues the same run.
+    (DFSPH's factor; IISPH's a_ii written out), dp applied by the cloud's
+    pressure pass (adami2012's walls: without the body force), warm-started
+    from half the last pressure, stopped on the mean error over rho0 (at
+    least 2 density, 1 divergence iterations) or at maxIterations.
+    `projected`: where p_i > 0 the error counts both ways, omega below the
+    lattice's Jacobi bound (tests/analysis/jacobiBound.py); `monotone`
+    (SPlisHSPlasH): p only grows, a column at rest keeps too much. Below
+    divergenceDensity rho0 (a kernel not full) no divergence solve. p, the
+    step's pressure, is pDensity + pDivergence, both written for restarts.
+    Measured: src/lagrangian/sph/README.md, "Pressure solvers".
 
         pressureSolver
         {
             type                dfsph;  // or iisph
-            tolerance           5e-4;   // mean compression after the density solve
-            divergenceTolerance 1e-3;   // dfsph: mean dt Drho/Dt/rho0 after its divergence solve
-            divergenceDensity   0.6;    // dfsph: below this rho/rho0, no divergence solve
+            tolerance           5e-4;   // mean compression, density solve
+            divergenceTolerance 1e-3;   // dfsph: mean dt Drho/Dt/rho0
+            divergenceDensity   0.6;    // dfsph: no divergence solve below
             maxIterations       100;    // each solve's cap
-            iteration           projected; // or monotone
-            relaxation          0.5;    // omega; projected 0.5 (2D), 0.25 (3D); monotone 1
-            CFL                 0.4;    // flow CFL h/|v|max (forceFactor, viscousFactor as stepLimits)
-            c0                  20;     // only with artificial viscosity (its alpha c0 mu term)
+            iteration           projected;  // or monotone
+            relaxation          0.5;    // projected 0.5 2D, 0.25 3D; monotone 1
+            CFL                 0.4;    // flow CFL; forceFactor...: stepLimits
+            c0                  20;     // only with artificial viscosity
         }
 
     Needs summation density, the monaghan pressure gradient and a
-    non-conservative smoothing length (grad-h's Omega terms are not in the
-    diagonal): FatalIOError otherwise.
+    non-conservative smoothing length: FatalIOError otherwise.
 
 SourceFiles
     implicitSolver.C

@@ -71,7 +71,7 @@ Foam::pressureSolvers::wcsph::wcsph(const dictionary& dict, sphCloud& cloud)
     (
         densityDiffusionModel::New
         (
-            keywords::optionalDict(cloud.dict(), "densityDiffusion"), cloud.dict()
+            keywords::optionalDict(cloud.dict(), "densityDiffusion"), eos_()
         )
     )
 {
@@ -99,6 +99,9 @@ Foam::pressureSolvers::wcsph::wcsph(const dictionary& dict, sphCloud& cloud)
             << " pressureGradient monaghan" << exit(FatalIOError);
     }
     cloud.setSoundSpeed(eos_->c0());
+    // WCSPH's lists reach 10 % past the support: a step moves a particle
+    // a fraction of h, so a list lasts several steps
+    cloud.defaultNeighbourSkin(0.1);
 }
 
 
@@ -162,6 +165,7 @@ void Foam::pressureSolvers::wcsph::integrateDensity(const scalar dt)
     const label n = s.size();
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i) s.rho[i] += dt*drhodt[i];
+    s.changed();
 }
 
 
@@ -179,6 +183,7 @@ void Foam::pressureSolvers::wcsph::accelerations()
     cloud_.prepareAccelerations(summation());
     sphFluidState& s = cloud_.fluid();
     eos_->correct(s.rho, s.p);
+    s.changed();
     cloud_.correctWalls(eos_.get(), cloud_.g());
     cloud_.accelerations(true, pressureGradient_);
 }

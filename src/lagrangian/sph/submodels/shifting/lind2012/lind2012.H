@@ -12,18 +12,14 @@ Class
     Foam::shiftingModels::lind2012
 
 Description
-    Fickian particle shifting (Lind et al. 2012, J. Comput. Phys. 231;
-    the coefficient of Skillen et al. 2013): each step moves particle i by
-
+    Fickian particle shifting (Lind et al. 2012, J. Comput. Phys. 231; the
+    coefficient of Skillen et al. 2013): each step moves particle i by
         dr_i = -A h_i |u_i| dt grad C_i,
         grad C_i = sum_j V_j (1 + R (W_ij/W(dp))^n) grad_i W_ij
-
-    over its fluid and wall neighbours (V_j = m_j/rho_j; walls at rho0),
-    dp the particle spacing: down the concentration gradient, so particles
-    spread evenly, the R term keeping pairs from closing up (the tensile
-    instability). Near a free surface the gradient only says the fluid
-    ends: particles whose kernel sum sum_j V_j W_ij is below `surface`
-    are not shifted. Each shift is capped at maxShift h_i.
+    over its fluid and wall neighbours (V_j = m_j/rho_j, walls at rho0; dp
+    the spacing), so particles spread evenly; the R term keeps pairs from
+    closing up (tensile instability). Near a free surface the gradient only
+    says the fluid ends: no shift where sum_j V_j W_ij < `surface`.
 
         shifting
         {
@@ -32,7 +28,7 @@ Description
             R           0.2;
             n           4;
             surface     0.95;   // kernel sum below which no shift
-            maxShift    0.1;    // cap, in h
+            maxShift    0.1;    // cap on |dr_i|, in h_i
         }
 
 SourceFiles

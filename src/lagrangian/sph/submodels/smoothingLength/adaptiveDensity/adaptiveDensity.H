@@ -12,36 +12,28 @@ Class
     Foam::smoothingLengthModels::adaptiveDensity
 
 Description
-    Adaptive kernel density estimation (Abramson 1982, Silverman 1986; the
-    seed's eqs. 2.19-2.21 and 4.5): a pilot density rho~ with one length h0,
+    Adaptive kernel density estimation (Abramson 1982, Silverman 1986;
+    seed eqs. 2.19-2.21, 4.5): a pilot density rho~ with one length h0,
     then per particle
-        lambda_i = (rho~_i / g)^(-epsilon),   h_i = clamp(lambda_i h0, hMin, hMax)
-    with g the geometric mean of rho~ (eq. 2.21) or the arithmetic mean (the
-    seed's 4.5), optionally trimmed: the lowest and highest `trim` fractions
-    of rho~ left out of the mean, so a few stray particles do not move it.
-    Sparse particles get longer kernels, dense ones shorter; epsilon = 1/d
-    keeps the neighbour count about constant. The density is then summed
-    again with the new h by the cloud.
+        lambda_i = (rho~_i/g)^(-epsilon),   h_i = clamp(lambda_i h0, hMin, hMax),
+    g the geometric (eq. 2.21) or arithmetic (4.5) mean of rho~, the lowest
+    and highest `trim` fractions left out. epsilon = 1/d keeps the
+    neighbour count about constant; the cloud sums the density again with
+    the new h. With `gate g` (the seed's future work) particles at or above
+    g times the mean current density keep h0 and get no pilot sum.
 
         smoothingLength
         {
             type      adaptiveDensity;
-            h0        0.0019;     // pilot length (required: a restart reads
-                                  // adapted h, so h0 cannot come from them)
+            h0        0.0019;     // required (a restart reads adapted h)
             epsilon   0.5;        // in [0, 1]; default 1/d
             mean      geometric;  // or arithmetic
             trim      0;          // in [0, 0.5)
             hMin      0.00095;    // default h0/4
             hMax      0.0076;     // default 4 h0
             interval  1;          // adapt every N steps
-            gate      0;          // > 0: adapt only where needed (below)
+            gate      0;          // > 0: adapt only below g times the mean
         }
-
-    Adapting only where it is needed (the seed's future work): with
-    `gate g`, particles whose current density is at least g times the mean
-    (the bulk, away from free surfaces and sparse regions) keep h0 and get
-    no pilot sum; the pilot is summed for the others only, and the mean of
-    eq. 2.21 is taken over the current densities of all. Default 0: off.
 
 SourceFiles
     adaptiveDensity.C

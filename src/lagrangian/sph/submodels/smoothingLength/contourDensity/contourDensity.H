@@ -12,52 +12,33 @@ Class
     Foam::smoothingLengthModels::contourDensity
 
 Description
-    The seed's combined kernel-length adaptation ("Kernel Length
-    Adaptation", eqs. 4.2, 4.4, 4.5): from the contours of a target's
-    skeleton, the current densities and the previous h,
-        h_i = clamp(h_i,prev w_c,i w_d,i, hMin, hMax)
-    every `interval` steps, where
-      - w_d = (rho_i / rho_g)^(-epsilon), rho_g the mean of the current
-        densities (arithmetic, eq. 4.5, or geometric: `mean`); the first
-        call sums a density at the starting h for it;
-      - w_c (our form of eq. 4.2, skeleton::contourWeight): at each
-        skeleton node c taken (`nodes critical`: end, split and merge; or
-        `all`), its control particle is the fluid particle nearest to the
-        node, with kernel radius R_c = kappa h_prev. With rho_k the
-        distances from the node to its level contour along directions in
-        the level plane (in 2D, the two in the run's plane), w_c = 1 +
-        mean(rho_k - R_c)/R_c, so the control particle's new kernel
-        radius is mean(rho_k): the kernel fits the contour. Particles
-        within R_c of the node take b w_c + (1 - b), b = W(r, h_c)/W(0, h_c)
-        (the nearest node's b where several reach), so h changes smoothly
-        away from the node; elsewhere w_c = 1.
+    The seed's combined kernel-length adaptation (eqs. 4.2, 4.4, 4.5),
+        h_i = clamp(h_i,prev w_c,i w_d,i, hMin, hMax)   every `interval` steps,
+    w_d = (rho_i/rho_g)^(-epsilon), rho_g the mean current density
+    (arithmetic, eq. 4.5, or geometric); w_c our form of eq. 4.2
+    (skeleton::contourWeight): at each node taken, the nearest fluid
+    particle's kernel radius becomes mean(rho_k), the node's distances to
+    its level contour (w_c = 1 + mean(rho_k - R_c)/R_c, R_c = kappa h_prev);
+    particles within R_c take b w_c + (1 - b), b = W(r, h_c)/W(0, h_c).
+    Without `skeleton`, w_c = h_c/h at the control model's particles. The
+    seed's product on h_prev feeds back (a shorter h raises m W(0, h) and
+    shortens h again); given `h0` (ours) the weights multiply h0 and w_d
+    comes from a pilot density at h0. Measured: src/lagrangian/sph/README.md,
+    "Kernel length", and tutorials/kernelLength.
 
         smoothingLength
         {
-            type      contourDensity;
-            skeleton  { type reebGraph; surface target.stl; levels 16; }
-            nodes     critical;   // or all
-            epsilon   0.5;        // in [0, 1]; default 1/d
-            mean      arithmetic; // the seed's 4.5 (or geometric)
-            hMin      0.001;      // required: the clamps of the algorithm
-            hMax      0.008;
-            interval  1;          // adapt every N steps
-            h0        0.002;      // optional: weights on h0 and a pilot
-                                  // density at h0 (not h_prev, rho_prev)
+            type        contourDensity;
+            skeleton    { type reebGraph; surface target.stl; levels 16; }
+            nodes       critical;       // or all
+            epsilon     0.5;            // in [0, 1]; default 1/d
+            mean        arithmetic;     // or geometric
+            hMin        0.001;          // required, as hMax
+            hMax        0.008;
+            interval    1;
+            h0          0.002;          // optional: weights on h0, not h_prev
+            surfaceDir  "<constant>/triSurface";    // the skeleton's surface
         }
-
-    Without `skeleton`, the kernels are fitted at the control model's
-    particles instead (the seed's pairing of control and kernel length):
-    w_c = h_c/h of the fluid particle nearest to each, h_c the control
-    particle's length (keyFrame: its node's contour), blended as above.
-
-    The skeleton's surface is read from constant/triSurface (`surfaceDir`
-    to change it). As the seed has it, the weights multiply the previous h,
-    so w_d compounds from step to step until the clamps or a balance stop
-    it, and its densities, summed at the previous h, feed back: a shorter h
-    raises a particle's own term m W(0, h) ~ h^-d and shortens h again.
-    Given `h0` (ours): h = h0 w_c w_d with w_d from a pilot density at h0
-    (one more density sum, as adaptiveDensity), and R_c = kappa h0.
 
 SourceFiles
     contourDensity.C

@@ -13,34 +13,27 @@ Class
 
 Description
     Conservative variable smoothing length (Springel & Hernquist 2002;
-    Price 2012, sec. 2.4), beyond the seed. Each particle's h and density
-    satisfy
-        h_i = eta (m_i/rho_i)^(1/d),   rho_i = sum_j m_j W(r_ij, h_i)
-    (own h: a gather sum), solved by Newton steps on
-        f(h) = rho(h) - m (eta/h)^d,   f'(h) = drho/dh + d m eta^d / h^(d+1)
-    from the previous step's h until the largest relative change is below
-    `tolerance`. The pressure force then carries the grad-h factors
+    Price 2012, sec. 2.4): h_i = eta (m_i/rho_i)^(1/d) with rho_i = sum_j
+    m_j W(r_ij, h_i) (own h), solved by Newton steps on f(h) = rho(h) -
+    m (eta/h)^d from the last h until max |dh|/h < `tolerance`. The
+    pressure force carries the grad-h factors
         Omega_i = 1 + h_i/(d rho_i) sum_j m_j dW(r_ij, h_i)/dh_i,
         a_i = -sum_j m_j [p_i/(Omega_i rho_i^2) grad W_ij(h_i)
                         + p_j/(Omega_j rho_j^2) grad W_ij(h_j)],
-    which follows from a Lagrangian, so momentum and energy are conserved
-    with h varying (the seed's ad-hoc weights are not). A particle held at
-    hMin or hMax (an isolated one has no solution) gets Omega = 1.
+    from a Lagrangian, so momentum and energy stay exact with h varying. A
+    particle held at hMin or hMax gets Omega = 1; walls enter rho_i but not
+    drho/dh. Needs `density summation` and the monaghan pressure gradient.
 
         smoothingLength
         {
-            type       gradH;
-            h0         0.0019;   // reference length (required): hMin, hMax
-            eta        1.3;      // h/dx on a lattice (default 1.3)
-            hMin       0.000475; // default h0/4
-            hMax       0.0076;   // default 4 h0
-            tolerance  1e-4;     // on max |dh|/h (default 1e-4)
-            maxIterations 10;    // density passes per step (default 10)
+            type          gradH;
+            h0            0.0019;   // required: the reference of hMin, hMax
+            eta           1.3;      // h/dx on a lattice
+            hMin          0.000475; // default h0/4
+            hMax          0.0076;   // default 4 h0
+            tolerance     1e-4;     // on max |dh|/h
+            maxIterations 10;       // density passes per step
         }
-
-    Wall (boundary-particle) densities enter rho_i but not drho/dh, so
-    Omega is approximate next to walls. Needs `density summation` and the
-    monaghan pressure gradient.
 
 SourceFiles
     gradH.C

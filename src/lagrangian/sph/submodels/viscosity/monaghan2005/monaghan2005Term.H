@@ -16,15 +16,12 @@ Description
     form (Monaghan 2005, Rep. Prog. Phys. 68, sec. 6), on every pair:
         Pi_ij = -2 (d + 2) nu (v_ij . r_ij)/(rho_ij (r_ij^2 + 0.01 h_ij^2)),
         a_i  -= sum_j m_j Pi_ij grad W_ij,   rho_ij = (rho_i + rho_j)/2
-    A force along r_ij, antisymmetric in the pair: linear and angular
-    momentum are conserved. For div v = 0 its continuum limit is nu lap v
-    (the factor 2 (d + 2) makes it so); it is the artificial viscosity's
-    linear term with alpha c0 h = 2 (d + 2) nu, applied to receding pairs
-    too. Its continuum limit rests on the kernel's fourth moments being
-    isotropic, which a square lattice at small h/dx is not: in laminar
-    Poiseuille flow (particles on their lattice lines) the L2 error is
-    0.10 of u_max at h = 1.5 dx at 20 and at 40 particles across, 0.035 at
-    2 dx, 0.014 at 2.5 dx (tests/cases/monaghan2005).
+    A central force, antisymmetric in the pair: linear and angular momentum
+    are conserved. For div v = 0 its continuum limit is nu lap v (hence
+    2 (d + 2)): the artificial viscosity's linear term with alpha c0 h =
+    2 (d + 2) nu, on receding pairs too. The limit needs isotropic fourth
+    kernel moments, which a square lattice at small h/dx lacks, so it wants
+    h of 2 dx or more (measured: tests/README.md, monaghan2005).
 
 \*---------------------------------------------------------------------------*/
 

@@ -9,10 +9,10 @@ License
     to. It comes without any warranty; see LICENSE.
 
 Class
-    Foam::regimeMonitor
+    Foam::cloudFunctions::regimeMonitor
 
 Description
-    Watches a weakly compressible run for leaving the regime its model is
+    The cloud function `regime` (on by default): watches a weakly compressible run for leaving the regime its model is
     valid in: a Mach number max|U|/c0 above 0.3 (density errors grow as
     Ma^2, about 9 % there: Monaghan 1994) or a compression max(rho/rho0-1)
     above 10 %. Warns once for each, at the time it first happens, and
@@ -26,15 +26,18 @@ SourceFiles
 #ifndef regimeMonitor_H
 #define regimeMonitor_H
 
+#include "cloudFunction.H"
 #include "scalar.H"
 #include "word.H"
 
 namespace Foam
 {
-
-class sphCloud;
+namespace cloudFunctions
+{
 
 class regimeMonitor
+:
+    public cloudFunction
 {
     scalar maxMach_;
     scalar maxCompression_;
@@ -46,20 +49,23 @@ public:
     static constexpr scalar machLimit = 0.3;
     static constexpr scalar compressionLimit = 0.1;
 
-    regimeMonitor();
+    TypeName("regime");
 
-    //- Update the maxima with the cloud's state at time t, Mach numbers
-    //  against sound speed c0 (0: none, an incompressible solver); warn
+    regimeMonitor(const dictionary& dict, const sphCloud& cloud);
+
+    //- Update the maxima with the cloud's state, Mach numbers against
+    //  the solver's sound speed (0: none, an incompressible solver); warn
     //  on the first crossing of each limit
-    void check(const sphCloud& cloud, const scalar c0, const word& t);
+    virtual void postStep(const pressureSolver& solver);
 
     scalar maxMach() const { return maxMach_; }
     scalar maxCompression() const { return maxCompression_; }
 
     //- One line: the maxima and when a limit was first crossed
-    void summary() const;
+    virtual void summary(const pressureSolver&) const;
 };
 
+} // End namespace cloudFunctions
 } // End namespace Foam
 
 #endif

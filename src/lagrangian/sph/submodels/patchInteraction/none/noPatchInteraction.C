@@ -7,17 +7,16 @@ License
     Public License version 3 or (at your option) any later version, as
     published by the Free Software Foundation, like the OpenFOAM it links
     to. It comes without any warranty; see LICENSE.
-
-Description
-    The step's line every reportInterval steps and at write times.
-
 \*---------------------------------------------------------------------------*/
 
-if (step % reportInterval == 0 || runTime.writeTime())
+#include "noPatchInteraction.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
 {
-    Info<< "Time = " << runTime.timeName()
-        << "  dt = " << runTime.deltaTValue()
-        << "  N = " << cloud.nParticles()
-        << "  max(rho/rho0-1) = " << cloud.maxDensityError()
-        << "  KE = " << cloud.kineticEnergy() << nl;
+    namespace patchInteractionModels
+    {
+        defineTypeNameAndDebug(none, 0);
+        addToRunTimeSelectionTable(patchInteractionModel, none, dictionary);
+    }
 }

@@ -11,21 +11,36 @@ License
 
 #include "regimeMonitor.H"
 #include "sphCloud.H"
+#include "pressureSolver.H"
+#include "addToRunTimeSelectionTable.H"
 
-Foam::regimeMonitor::regimeMonitor()
+namespace Foam
+{
+    namespace cloudFunctions
+    {
+        defineTypeNameAndDebug(regimeMonitor, 0);
+        addNamedToRunTimeSelectionTable(cloudFunction, regimeMonitor, dictionary, regime);
+    }
+}
+
+
+Foam::cloudFunctions::regimeMonitor::regimeMonitor
+(
+    const dictionary& dict,
+    const sphCloud& cloud
+)
 :
+    cloudFunction(dict, cloud),
     maxMach_(0),
     maxCompression_(0)
 {}
 
 
-void Foam::regimeMonitor::check
-(
-    const sphCloud& cloud,
-    const scalar c0,
-    const word& t
-)
+void Foam::cloudFunctions::regimeMonitor::postStep(const pressureSolver& solver)
 {
+    const sphCloud& cloud = cloud_;
+    const scalar c0 = solver.soundSpeed();
+    const word t = cloud.mesh().time().timeName();
     // An incompressible solver (c0 = 0) has no Mach number to leave
     const scalar mach = c0 > 0 ? cloud.maxSpeed()/c0 : 0;
     const scalar compression = cloud.maxDensityError();
@@ -55,7 +70,7 @@ void Foam::regimeMonitor::check
 }
 
 
-void Foam::regimeMonitor::summary() const
+void Foam::cloudFunctions::regimeMonitor::summary(const pressureSolver&) const
 {
     Info<< "Regime: max Mach " << maxMach_ << ", max compression "
         << 100*maxCompression_ << " %";

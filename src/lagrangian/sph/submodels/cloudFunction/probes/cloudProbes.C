@@ -10,20 +10,32 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cloudProbes.H"
+#include "addToRunTimeSelectionTable.H"
 #include "keywords.H"
 #include "sphCloud.H"
 #include "sphKernel.H"
 #include "OSspecific.H"
 #include "IOmanip.H"
 
-Foam::cloudProbes::cloudProbes(const sphCloud& cloud)
-:
-    cloud_(cloud)
+namespace Foam
 {
-    const dictionary* dictPtr = keywords::findDict(cloud.dict(), "probes");
-    if (!dictPtr) return;
-    const dictionary& dict = *dictPtr;
+    namespace cloudFunctions
+    {
+        defineTypeNameAndDebug(cloudProbes, 0);
+        addNamedToRunTimeSelectionTable(cloudFunction, cloudProbes, dictionary, probes);
+    }
+}
 
+
+Foam::cloudFunctions::cloudProbes::cloudProbes
+(
+    const dictionary& dict,
+    const sphCloud& cloud
+)
+:
+    cloudFunction(dict, cloud),
+    name_(dict.dictName())
+{
     points_ = keywords::get<pointField>(dict, "probeLocations");
     fields_ = keywords::getOrDefault<wordList>(dict, "fields", wordList({"p"}));
     const wordList valid({"p", "rho", "U"});
@@ -46,16 +58,15 @@ Foam::cloudProbes::cloudProbes(const sphCloud& cloud)
                 << " is outside the mesh " << bb << exit(FatalIOError);
         }
     }
-
 }
 
 
-void Foam::cloudProbes::open()
+void Foam::cloudFunctions::cloudProbes::open()
 {
     // Parallel: every processor sums, the master writes
     if (!Pstream::master() || points_.empty()) return;
     const Time& time = cloud_.mesh().time();
-    const fileName dir = time.globalPath()/"postProcessing"/"probes"/time.timeName();
+    const fileName dir = time.globalPath()/"postProcessing"/name_/time.timeName();
     mkDir(dir);
     for (const word& f : fields_)
     {
@@ -72,7 +83,7 @@ void Foam::cloudProbes::open()
 }
 
 
-void Foam::cloudProbes::interpolate
+void Foam::cloudFunctions::cloudProbes::interpolate
 (
     const sphFluidState& s,
     const sphKernelTable& W,
@@ -124,9 +135,8 @@ void Foam::cloudProbes::interpolate
 }
 
 
-void Foam::cloudProbes::sample()
+void Foam::cloudFunctions::cloudProbes::postStep(const pressureSolver&)
 {
-    if (!active()) return;
     scalarField p, rho, w;
     vectorField U;
     interpolate(cloud_.state(), cloud_.kernelTable(), points_, p, rho, U, w);

@@ -9,25 +9,22 @@ License
     to. It comes without any warranty; see LICENSE.
 
 Class
-    Foam::cloudProbes
+    Foam::cloudFunctions::cloudProbes
 
 Description
-    The cloud's fields sampled at points after every step, written like
-    OpenFOAM's `probes` function object (postProcessing/probes/<start
-    time>/<field>, one line per step, `#` headers with the locations), so
-    the same scripts read the SPH run and its interFoam twin:
+    The cloud function `probes`: the cloud's fields sampled at points after
+    every step, written as OpenFOAM's `probes` function object writes them
+    (postProcessing/<entry name>/<start time>/<field>, one line a step,
+    `#` headers with the locations), so the same scripts read the SPH run
+    and its interFoam twin. A value is the Shepard sum over the fluid,
+    sum_j V_j f_j W(r_j, h_j)/sum_j V_j W(r_j, h_j), so a probe on a wall
+    reads the fluid beside it; 0 where no particle reaches (a dry wall:
+    zero gauge pressure). A restart writes a new start-time directory.
 
-        probes
+        cloudFunctions
         {
-            fields          (p);            // p rho U
-            probeLocations  ((1.61 0.016 0) (1.61 0.1 0));
-        }
-
-    A value is the kernel-normalised (Shepard) sum over the fluid,
-    sum_j V_j f_j W(r_j, h_j) / sum_j V_j W(r_j, h_j), so a probe on a wall
-    reads the fluid beside it; 0 where no particle reaches the probe (a
-    dry wall: zero gauge pressure). A restart writes a new directory named
-    for its start time, as OpenFOAM's probes do.
+            probes { fields (p); probeLocations ((1.61 0.016 0) (1.61 0.1 0)); }
+        }                   // fields: any of p rho U (default (p))
 
 SourceFiles
     cloudProbes.C
@@ -37,6 +34,7 @@ SourceFiles
 #ifndef cloudProbes_H
 #define cloudProbes_H
 
+#include "cloudFunction.H"
 #include "pointField.H"
 #include "scalarField.H"
 #include "vectorField.H"
@@ -47,25 +45,28 @@ SourceFiles
 namespace Foam
 {
 
-class sphCloud;
 class sphFluidState;
 class sphKernelTable;
 
-class cloudProbes
+namespace cloudFunctions
 {
-    const sphCloud& cloud_;
+
+class cloudProbes
+:
+    public cloudFunction
+{
+    //- The entry's name: the output folder
+    const word name_;
     pointField points_;
     wordList fields_;
     PtrList<OFstream> files_;
 
 public:
 
-    //- Reads the cloud's `probes` dictionary (none: inactive) and opens
-    //  the files; FatalIOError for an unknown field or a probe outside
-    //  the mesh
-    explicit cloudProbes(const sphCloud& cloud);
+    TypeName("probes");
 
-    bool active() const { return !points_.empty(); }
+    //- FatalIOError for an unknown field or a probe outside the mesh
+    cloudProbes(const dictionary& dict, const sphCloud& cloud);
 
     //- Shepard values of p, rho and U at the points; weight: the sum of
     //  V_j W (0: no particle in reach)
@@ -81,13 +82,13 @@ public:
     );
 
     //- Write one line per field at the current time
-    void sample();
+    virtual void postStep(const pressureSolver&);
 
-    //- Open the output files (once the inputs are all checked: a run
-    //  refused for bad input leaves the case as it was)
-    void open();
+    //- Open the output files
+    virtual void open();
 };
 
+} // End namespace cloudFunctions
 } // End namespace Foam
 
 #endif
