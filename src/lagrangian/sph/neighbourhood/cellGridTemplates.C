@@ -71,7 +71,11 @@ void Foam::cellGrid::gather
         t = omp_get_thread_num();
         #endif
         const label i0 = min(split[t], n), i1 = min(split[t + 1], n);
-        DynamicList<label>& buf = buffers_[t];
+        // On the thread's own stack while it appends: the buffers' headers
+        // side by side in buffers_ share a cache line, and every append
+        // would bounce it between the threads (false sharing)
+        DynamicList<label> buf;
+        buf.transfer(buffers_[t]);
         buf.clear();
 
         for (label i = i0; i < i1; ++i)
@@ -99,5 +103,6 @@ void Foam::cellGrid::gather
 
         for (label i = i0; i < i1; ++i) nbr.offsets_[i + 1] += shift[t];
         std::copy(buf.begin(), buf.end(), nbr.index_.begin() + shift[t]);
+        buffers_[t].transfer(buf);
     }
 }
