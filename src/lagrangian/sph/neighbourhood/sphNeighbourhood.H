@@ -83,6 +83,9 @@ public:
     //  sets its own (wcsph 0.1, the implicit solvers 0)
     static constexpr scalar layoutSkin = 0.1;
 
+    //- The mesh's bounds, which the cell grid covers
+    const boundBox& domain() const { return domain_; }
+
     //- `neighbourSkin` from dict, default skin (a pressure solver's);
     //  FatalIOError outside [0, 1]. Sets the state's list reach
     void setSkin(const dictionary& dict, const scalar skin, sphFluidState& s);

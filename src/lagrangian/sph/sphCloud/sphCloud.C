@@ -55,7 +55,6 @@ Foam::sphCloud::sphCloud
     rho0_(restDensity(dict_)),
     soundSpeed_(0),
     fresh_(false),
-    domain_(mesh.bounds()),
     wallMesh_(mesh),
     neighbourhood_(mesh, wallMesh_()),
     shifting_(shiftingModel::New(keywords::optionalDict(dict_, "shifting"))),
@@ -251,7 +250,7 @@ void Foam::sphCloud::checkLengths(const scalar dx) const
     scalar extent = VGREAT;
     for (direction d = 0; d < 3; ++d)
     {
-        if (mesh_.solutionD()[d] > 0) extent = min(extent, domain_.span()[d]);
+        if (mesh_.solutionD()[d] > 0) extent = min(extent, neighbourhood_.domain().span()[d]);
     }
     if (sphKernel::kappa*hMax > extent)
     {
@@ -288,7 +287,7 @@ void Foam::sphCloud::setGeometry()
         if (mesh_.solutionD()[d] < 0)
         {
             state_.emptyDir = d;
-            state_.midPlane = 0.5*(domain_.min()[d] + domain_.max()[d]);
+            state_.midPlane = 0.5*(neighbourhood_.domain().min()[d] + neighbourhood_.domain().max()[d]);
         }
     }
 }

@@ -86,7 +86,6 @@ private:
     bool fresh_;
 
     sphFluidState state_;
-    const boundBox domain_;
 
     //- The whole case's mesh (parallel: the undecomposed one), for the
     //  walls and the cyclic planes
