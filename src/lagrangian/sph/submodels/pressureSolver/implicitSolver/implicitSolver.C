@@ -56,6 +56,8 @@ Foam::implicitSolver::implicitSolver
           : cloud.state().nDim == 3 ? 0.25 : 0.5
         )
     ),
+    warmStart_(keywords::getOrDefault<scalar>(dict, "warmStart", 0.5)),
+    cappedStop_(dict, name, maxIterations_),
     nSteps_(0),
     densityIterations_(0),
     divergenceIterations_(0),
@@ -87,6 +89,13 @@ Foam::implicitSolver::implicitSolver
             << " 1 for iteration monotone; for projected 0.5 in 2D, 0.25 in"
             << " 3D: Jacobi on a full lattice at h 1.3 dx (1.5 dx) diverges above"
             << " 0.77 (0.61) in 2D and 0.48 (0.33) in 3D, tests/analysis/jacobiBound.py)"
+            << exit(FatalIOError);
+    }
+    if (!(warmStart_ >= 0 && warmStart_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "warmStart " << warmStart_ << " must be in [0, 1] (default 0.5:"
+            << " the share of the last step's pressure a solve starts from)"
             << exit(FatalIOError);
     }
     if (!(divergenceDensity_ >= 0 && divergenceDensity_ < 1))
@@ -247,7 +256,7 @@ Foam::label Foam::implicitSolver::solve
     // hydrostatic column: all of it leaves the column bouncing (KE
     // 0.005-0.13 J at rest, profile 31-57 % off at tolerance 5e-4), half
     // settles it (1e-5-1e-4 J, 1.3 %): the solve rebuilds it every step
-    p *= 0.5;
+    p *= warmStart_;
     if (gMax(p) > 0) applyPressure(p, dt);
 
     const label it = projectedJacobi
@@ -332,7 +341,7 @@ void Foam::implicitSolver::step(const scalar dt)
     // density the rest density
     cloud_.accelerations(false);
     cloud_.kick(dt);
-    densityIterations_ += solve
+    const label it = solve
     (
         dt, tolerance_, 2,
         [&](label i, scalar drhodt)
@@ -341,6 +350,8 @@ void Foam::implicitSolver::step(const scalar dt)
         },
         *pDensity_, lastDensityError_
     );
+    densityIterations_ += it;
+    cappedStop_.update(it, cloud_.mesh().time());
     sumDensityError_ += lastDensityError_;
     maxDensityError_ = max(maxDensityError_, lastDensityError_);
 

@@ -22,7 +22,7 @@ Description
                            + sum_j m_i m_j |gradW_ij|^2)
     (DFSPH's factor; IISPH's a_ii written out), dp applied by the cloud's
     pressure pass (adami2012's walls: without the body force), warm-started
-    from half the last pressure, stopped on the mean error over rho0 (at
+    from warmStart (0.5) of the last pressure, stopped on the mean error over rho0 (at
     least 2 density, 1 divergence iterations) or at maxIterations.
     `projected`: where p_i > 0 the error counts both ways, omega below the
     lattice's Jacobi bound (tests/analysis/jacobiBound.py); `monotone`
@@ -38,6 +38,8 @@ Description
             divergenceTolerance 1e-3;   // dfsph: mean dt Drho/Dt/rho0
             divergenceDensity   0.6;    // dfsph: no divergence solve below
             maxIterations       100;    // each solve's cap
+            maxCappedSteps      5;      // capped density solves in a row: stop
+            warmStart           0.5;    // share of the last pressure to start from
             iteration           projected;  // or monotone
             relaxation          0.5;    // projected 0.5 2D, 0.25 3D; monotone 1
             CFL                 0.4;    // flow CFL; forceFactor...: stepLimits
@@ -58,6 +60,7 @@ SourceFiles
 
 #include "pressureSolver.H"
 #include "stepLimits.H"
+#include "cappedSolveStop.H"
 #include "sphKernelTable.H"
 #include "scalarField.H"
 #include "vectorField.H"
@@ -91,6 +94,12 @@ private:
     const iterationForm iteration_;
     const scalar relaxation_;
 
+    //- Share of the last step's pressure a solve starts from
+    const scalar warmStart_;
+
+    //- The stop when the density solve keeps reaching its cap
+    cappedSolveStop cappedStop_;
+
     //- Per particle: the factor alpha_i, and work arrays
     scalarField alpha_;
     scalarField dp_;
@@ -114,7 +123,7 @@ private:
     //- v += dt a_p(dp)
     void applyPressure(const scalarField& dp, const scalar dt);
 
-    //- One solve: warm start from half of p, then projected Jacobi until
+    //- One solve: warm start from warmStart of p, then projected Jacobi until
     //  the mean error is within tolerance; returns iterations used
     template<class Error>
     label solve
