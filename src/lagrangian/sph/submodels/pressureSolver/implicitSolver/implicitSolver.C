@@ -58,6 +58,7 @@ Foam::implicitSolver::implicitSolver
     ),
     warmStart_(keywords::getOrDefault<scalar>(dict, "warmStart", 0.5)),
     cappedStop_(dict, name, maxIterations_),
+    referenceSpeed_(0),
     nSteps_(0),
     densityIterations_(0),
     divergenceIterations_(0),
@@ -96,6 +97,22 @@ Foam::implicitSolver::implicitSolver
         FatalIOErrorInFunction(dict)
             << "warmStart " << warmStart_ << " must be in [0, 1] (default 0.5:"
             << " the share of the last step's pressure a solve starts from)"
+            << exit(FatalIOError);
+    }
+    // A fluid at rest has no flow speed to limit its first steps, yet its
+    // pressure must be built by the solve; falling from the top of the
+    // mesh is as fast as gravity can make it (the mesh, not the particles:
+    // a restart takes the same steps)
+    const vector& g = cloud.g();
+    const scalar H = mag(g) > 0 ? mag(cloud.neighbourhood().domain().span() & (g/mag(g))) : 0;
+    referenceSpeed_ =
+        keywords::getOrDefault<scalar>(dict, "referenceSpeed", sqrt(2*mag(g)*H));
+    if (!(referenceSpeed_ >= 0 && referenceSpeed_ < 1e4))
+    {
+        FatalIOErrorInFunction(dict)
+            << "referenceSpeed " << referenceSpeed_ << " must be in [0, 1e4) m/s"
+            << " (default sqrt(2 |g| H), H the mesh's height along g: the"
+            << " flow CFL's speed is at least this; 0: the flow's alone)"
             << exit(FatalIOError);
     }
     if (!(divergenceDensity_ >= 0 && divergenceDensity_ < 1))
@@ -305,7 +322,11 @@ void Foam::implicitSolver::start()
 
 Foam::scalar Foam::implicitSolver::maxDeltaT() const
 {
-    return limits_.maxDeltaT(cloud_.state(), 0, cloud_.viscous().nuStep());
+    return
+        limits_.maxDeltaT
+        (
+            cloud_.state(), 0, cloud_.viscous().nuStep(), referenceSpeed_
+        );
 }
 
 
@@ -382,7 +403,8 @@ void Foam::implicitSolver::describe(Ostream& os) const
     os  << ", maxIterations " << maxIterations_
         << ", iteration " << iterationNames[iteration_]
         << ", relaxation " << relaxation_
-        << ", CFL " << limits_.CFL()
+        << ", CFL " << limits_.CFL() << " (speed at least referenceSpeed "
+        << referenceSpeed_ << ")"
         << ", neighbourSkin " << cloud_.neighbourSkin() << endl;
 }
 

@@ -29,6 +29,9 @@ Description
     (SPlisHSPlasH): p only grows, a column at rest keeps too much. Below
     divergenceDensity rho0 (a kernel not full) no divergence solve. p, the
     step's pressure, is pDensity + pDivergence, both written for restarts.
+    The flow CFL's speed is at least referenceSpeed (sqrt(2 |g| H), H the
+    mesh's height along g): the first steps of a fluid at rest are not
+    longer than its solves can follow.
     Measured: src/lagrangian/sph/README.md, "Pressure solvers".
 
         pressureSolver
@@ -40,6 +43,7 @@ Description
             maxIterations       100;    // each solve's cap
             maxCappedSteps      5;      // capped density solves in a row: stop
             warmStart           0.5;    // share of the last pressure to start from
+            referenceSpeed      2.4;    // CFL speed floor, m/s (default sqrt(2 g H))
             iteration           projected;  // or monotone
             relaxation          0.5;    // projected 0.5 2D, 0.25 3D; monotone 1
             CFL                 0.4;    // flow CFL; forceFactor...: stepLimits
@@ -99,6 +103,10 @@ private:
 
     //- The stop when the density solve keeps reaching its cap
     cappedSolveStop cappedStop_;
+
+    //- The flow CFL's speed floor: by default the speed of a free fall
+    //  through the mesh's height along g, sqrt(2 |g| H)
+    scalar referenceSpeed_;
 
     //- Per particle: the factor alpha_i, and work arrays
     scalarField alpha_;

@@ -48,7 +48,8 @@ Foam::scalar Foam::stepLimits::maxDeltaT
 (
     const sphFluidState& s,
     const scalar c,
-    const scalar nu
+    const scalar nu,
+    const scalar vFloor
 ) const
 {
     scalar hMin = GREAT, v2Max = 0, a2Max = 0;
@@ -63,7 +64,7 @@ Foam::scalar Foam::stepLimits::maxDeltaT
     reduce(hMin, minOp<scalar>());
     reduce(v2Max, maxOp<scalar>());
     reduce(a2Max, maxOp<scalar>());
-    const scalar speed = c + sqrt(v2Max);
+    const scalar speed = max(c + sqrt(v2Max), vFloor);
     scalar dt = speed > 0 ? CFL_*hMin/speed : GREAT;
     if (a2Max > 0) dt = min(dt, forceFactor_*sqrt(hMin/sqrt(a2Max)));
     if (nu > 0) dt = min(dt, viscousFactor_*hMin*hMin/nu);

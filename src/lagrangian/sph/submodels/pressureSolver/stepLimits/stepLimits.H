@@ -51,7 +51,14 @@ public:
     scalar CFL() const { return CFL_; }
 
     //- Largest stable step for the current state at signal speed c
-    scalar maxDeltaT(const sphFluidState& s, const scalar c, const scalar nu) const;
+    //  (with a speed floor: the CFL speed is at least vFloor)
+    scalar maxDeltaT
+    (
+        const sphFluidState& s,
+        const scalar c,
+        const scalar nu,
+        const scalar vFloor = 0
+    ) const;
 };
 
 } // End namespace Foam
