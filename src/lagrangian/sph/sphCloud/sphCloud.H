@@ -210,9 +210,9 @@ public:
     // Access
 
         const sphFluidState& state() const { return state_; }
-        //- The state, for the pressure solver's own fields (p, U); a
-        //  solver that writes one says so (state.changed()) before the
-        //  next pass
+        //- The state, for the pressure solver's own fields (p, U): marks
+        //  the ghosts stale; a solver that keeps the reference and writes
+        //  through it later says so again (state.changed())
         sphFluidState& fluid() { state_.changed(); return state_; }
         const sphKernel& kernel() const { return *kernel_.get(); }
         const sphKernelTable& kernelTable() const { return *W_.get(); }
