@@ -28,6 +28,7 @@ Description
 #include "labelList.H"
 #include "DynamicList.H"
 #include "SubField.H"
+#include "symmTensorField.H"
 #include "HashTable.H"
 #include "neighbourList.H"
 #include "haloExchange.H"
@@ -61,6 +62,9 @@ public:
 
         //- Grad-h factors Omega_i (conservative variable h; else empty)
         scalarField omega;
+
+        //- Kernel-gradient corrections L_i (gradientCorrection; else empty)
+        symmTensorField L;
 
         //- Per-particle fields a pressure solver carries from step to step
         //  (an implicit solver's warm starts), by name: permuted with the
@@ -141,16 +145,16 @@ public:
         template<class F>
         void withParticleFields(const F& f) const { f(U, a, rho, p, h, m, id); }
 
-        //- f(x, the particle fields, omega): every field a ghost holds
+        //- f(x, the particle fields, omega, L): every field a ghost holds
         template<class F>
         void withFields(const F& f)
         {
-            withParticleFields([&](auto&... pf) { f(x, pf..., omega); });
+            withParticleFields([&](auto&... pf) { f(x, pf..., omega, L); });
         }
         template<class F>
         void withFields(const F& f) const
         {
-            withParticleFields([&](const auto&... pf) { f(x, pf..., omega); });
+            withParticleFields([&](const auto&... pf) { f(x, pf..., omega, L); });
         }
 
     //- n particles, every field zero (omega, a model's, left empty)

@@ -15,6 +15,7 @@ License
 #include "viscosityModel.H"
 #include "boundaryModel.H"
 #include "shiftingModel.H"
+#include "gradientCorrectionModel.H"
 #include "smoothingLengthModel.H"
 #include "controlModel.H"
 #include "patchInteractionModel.H"
@@ -58,6 +59,10 @@ Foam::sphCloud::sphCloud
     wallMesh_(mesh),
     neighbourhood_(mesh, wallMesh_()),
     shifting_(shiftingModel::New(keywords::optionalDict(dict_, "shifting"))),
+    gradientCorrection_
+    (
+        gradientCorrectionModel::New(keywords::optionalDict(dict_, "gradientCorrection"))
+    ),
     dampingEndTime_(0),
     dampingTimeScale_(GREAT),
     nLost_(0),
@@ -109,6 +114,14 @@ Foam::sphCloud::sphCloud
             << " slip freeSlip)" << exit(FatalIOError);
     }
     smoothingLength_ = smoothingLengthModel::New(keywords::subDict(dict_, "smoothingLength"));
+    if (gradientCorrection_->active() && smoothingLength_->conservative())
+    {
+        FatalIOErrorInFunction(keywords::subDict(dict_, "gradientCorrection"))
+            << "type " << gradientCorrection_->type() << " with smoothingLength "
+            << smoothingLength_->type() << ": grad-h's conservative form has"
+            << " no corrected gradient (valid with gradH: gradientCorrection"
+            << " none)" << exit(FatalIOError);
+    }
     control_ = controlModel::New(dict_, mesh.time().globalPath()/mesh.time().constant()/"triSurface");
     if (control_->active() && neighbourhood_.periodic().active())
     {
@@ -200,6 +213,7 @@ Foam::sphCloud::sphCloud
         << ", boundary " << boundary_->type()
         << ", smoothingLength " << smoothingLength_->type() << endl;
     shifting_->describe(Info);
+    gradientCorrection_->describe(Info);
 
     functions_.reset(new cloudFunctionList(*this));
 }

@@ -57,6 +57,7 @@ class equationOfState;
 class viscosityModel;
 class boundaryModel;
 class shiftingModel;
+class gradientCorrectionModel;
 class smoothingLengthModel;
 class controlModel;
 class patchInteractionModel;
@@ -107,6 +108,9 @@ private:
 
     //- Particle shifting at the end of each step (`none` by default)
     autoPtr<shiftingModel> shifting_;
+
+    //- Kernel-gradient correction of the pair pass (`none` by default)
+    autoPtr<gradientCorrectionModel> gradientCorrection_;
 
     //- Optional settling (dynamic relaxation): velocities decay with time
     //  scale dampingTimeScale_ until dampingEndTime_, so a column released
@@ -166,6 +170,10 @@ private:
 
         //- Pair kernel gradients and, with sum, the summation density
         void computeDensity(const bool sum);
+
+        //- The kernel-gradient corrections at the current lists (and to
+        //  the ghosts), when a correction is selected
+        void correctGradients();
 
         //- Summation density at the current h into a new field, at the
         //  listed particles only (nullptr: all), with its h-derivative if
@@ -254,7 +262,12 @@ public:
         //- The wall particles' state from the fluid pressure (adami2012's
         //  extrapolation with body force g; wall density from eos, or
         //  rho0 without one)
-        void correctWalls(const equationOfState* eos, const vector& g);
+        void correctWalls
+        (
+            const equationOfState* eos,
+            const vector& g,
+            const bool clamp = true
+        );
 
         //- a = g + viscous + control forces (+ pressure and wall pressure
         //  from the current p, when pressure)
@@ -267,7 +280,11 @@ public:
         //- a = the pressure and wall-pressure accelerations of the current
         //  p alone (an implicit solver's iterations: p an increment), right
         //  after correctWalls (which brought the ghosts up to date)
-        void pressureAccelerations(vectorField& a);
+        void pressureAccelerations
+        (
+            vectorField& a,
+            const pressureGradientForm form = pressureGradientForm::monaghan
+        );
 
         //- The solver's per-particle field `name`, carried through
         //  permutations and writes (state.carried); made on first use,

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "gradientCorrectionModel.H"
 #include "sphKernelTable.H"
 #include "equationOfState.H"
 #include "boundaryModel.H"
@@ -119,6 +120,18 @@ void Foam::sphCloud::estimateDensity(const bool fresh, const bool sumDensity)
     // h and rho are new
     state_.changed();
     state_.syncGhosts();
+    correctGradients();
+}
+
+
+void Foam::sphCloud::correctGradients()
+{
+    if (!gradientCorrection_->active()) return;
+    // On the neighbours' current volumes; then L to the ghosts
+    state_.syncGhosts();
+    gradientCorrection_->correct(state_, *W_, boundary_->active(), rho0_);
+    state_.changed();
+    state_.syncGhosts();
 }
 
 
@@ -136,6 +149,8 @@ void Foam::sphCloud::resume(const bool sumDensity)
     // Neighbours and pair gradients for the first drift
     updateNeighbours();
     computeDensity(sumDensity);
+    state_.changed();
+    correctGradients();
 }
 
 
@@ -158,13 +173,18 @@ void Foam::sphCloud::prepareAccelerations(const bool sumDensity)
 }
 
 
-void Foam::sphCloud::correctWalls(const equationOfState* eos, const vector& g)
+void Foam::sphCloud::correctWalls
+(
+    const equationOfState* eos,
+    const vector& g,
+    const bool clamp
+)
 {
     // The solver has set p (and eos rho) on the particles: their ghosts too
     state_.syncGhosts();
     if (boundary_->active())
     {
-        boundary_->correct(state_, *W_, eos, g);
+        boundary_->correct(state_, *W_, eos, g, clamp);
     }
 }
 
@@ -182,7 +202,10 @@ void Foam::sphCloud::accelerations
         addPairAccelerations(viscous_, true, form, state_.a);
         if (boundary_->active())
         {
-            boundary_->addAcceleration(state_, *W_, state_.a);
+            boundary_->addAcceleration
+            (
+                state_, *W_, state_.a, form == pressureGradientForm::difference
+            );
         }
     }
     else
@@ -208,17 +231,24 @@ void Foam::sphCloud::accelerations
 }
 
 
-void Foam::sphCloud::pressureAccelerations(vectorField& a)
+void Foam::sphCloud::pressureAccelerations
+(
+    vectorField& a,
+    const pressureGradientForm form
+)
 {
     // The ghosts are as correctWalls left them (the solver's order)
     state_.syncGhosts();
     a.setSize(state_.size());
     a = Zero;
     // No viscous coefficients: the pair pass sums the pressure term alone
-    addPairAccelerations(viscousTerms(), true, pressureGradientForm::monaghan, a);
+    addPairAccelerations(viscousTerms(), true, form, a);
     if (boundary_->active())
     {
-        boundary_->addAcceleration(state_, *W_, a);
+        boundary_->addAcceleration
+        (
+            state_, *W_, a, form == pressureGradientForm::difference
+        );
     }
     if (state_.emptyDir >= 0)
     {

@@ -16,6 +16,7 @@ Foam::sphPasses::pressureGradientNames
 ({
     { pressureGradientForm::monaghan, "monaghan" },
     { pressureGradientForm::mueller2003, "mueller2003" },
+    { pressureGradientForm::difference, "difference" },
 });
 
 
@@ -26,8 +27,13 @@ using namespace Foam;
 using sphPasses::pressureGradientForm;
 
 // The fused loop: pressure (when Pressure) and the viscous Terms, in the
-// order viscousTerms lists them, each pair loaded once
-template<pressureGradientForm P, bool GradH, bool Pressure, class... Terms>
+// order viscousTerms lists them, each pair loaded once; Corrected: the
+// gradient term by the pair's mean kernel-gradient correction
+template
+<
+    pressureGradientForm P, bool GradH, bool Pressure, bool Corrected,
+    class... Terms
+>
 void pairLoop
 (
     const sphFluidState& s,
@@ -78,7 +84,9 @@ void pairLoop
                 GradH || !Pressure ? 0
               : P == pressureGradientForm::monaghan
               ? pOverRho2[i] + pOverRho2[j]
-              : 0.5*(s.p[i] + s.p[j])*invRho[i]*invRho[j];
+              : P == pressureGradientForm::mueller2003
+              ? 0.5*(s.p[i] + s.p[j])*invRho[i]*invRho[j]
+              : (s.p[j] - s.p[i])*invRho[i]*invRho[j];
 
             if constexpr (sizeof...(Terms) > 0)
             {
@@ -90,7 +98,14 @@ void pairLoop
                 };
                 (terms.add(pair, f, ai), ...);
             }
-            ai -= s.m[j]*f*g*rij;
+            if constexpr (Corrected)
+            {
+                ai -= s.m[j]*f*g*((0.5*(s.L[i] + s.L[j])) & rij);
+            }
+            else
+            {
+                ai -= s.m[j]*f*g*rij;
+            }
         }
         a[i] += ai;
     }
@@ -101,8 +116,8 @@ void pairLoop
 // the chosen ones if active, then the next
 template
 <
-    pressureGradientForm P, bool GradH, bool Pressure, std::size_t I,
-    class... Chosen
+    pressureGradientForm P, bool GradH, bool Pressure, bool Corrected,
+    std::size_t I, class... Chosen
 >
 void selectTerms
 (
@@ -119,7 +134,7 @@ void selectTerms
         // Nothing to add without pressure or viscosity
         if (Pressure || sizeof...(Chosen) > 0)
         {
-            pairLoop<P, GradH, Pressure>(s, W, c0, a, chosen...);
+            pairLoop<P, GradH, Pressure, Corrected>(s, W, c0, a, chosen...);
         }
     }
     else
@@ -127,18 +142,19 @@ void selectTerms
         const auto& term = std::get<I>(v.terms);
         if (term.active())
         {
-            selectTerms<P, GradH, Pressure, I + 1>(s, W, v, c0, a, chosen..., term);
+            selectTerms<P, GradH, Pressure, Corrected, I + 1>(s, W, v, c0, a, chosen..., term);
         }
         else
         {
-            selectTerms<P, GradH, Pressure, I + 1>(s, W, v, c0, a, chosen...);
+            selectTerms<P, GradH, Pressure, Corrected, I + 1>(s, W, v, c0, a, chosen...);
         }
     }
 }
 
 
-// ... for the selected pressure form
-template<bool Pressure>
+// ... for the selected pressure form (grad-h has no correction: the
+// cloud refuses the two together)
+template<bool Pressure, bool Corrected>
 void pairLoop
 (
     const sphFluidState& s,
@@ -152,15 +168,19 @@ void pairLoop
 {
     if (gradH)
     {
-        selectTerms<pressureGradientForm::monaghan, true, Pressure, 0>(s, W, v, c0, a);
+        selectTerms<pressureGradientForm::monaghan, true, Pressure, false, 0>(s, W, v, c0, a);
     }
     else if (form == pressureGradientForm::monaghan)
     {
-        selectTerms<pressureGradientForm::monaghan, false, Pressure, 0>(s, W, v, c0, a);
+        selectTerms<pressureGradientForm::monaghan, false, Pressure, Corrected, 0>(s, W, v, c0, a);
+    }
+    else if (form == pressureGradientForm::mueller2003)
+    {
+        selectTerms<pressureGradientForm::mueller2003, false, Pressure, Corrected, 0>(s, W, v, c0, a);
     }
     else
     {
-        selectTerms<pressureGradientForm::mueller2003, false, Pressure, 0>(s, W, v, c0, a);
+        selectTerms<pressureGradientForm::difference, false, Pressure, Corrected, 0>(s, W, v, c0, a);
     }
 }
 
@@ -179,7 +199,17 @@ void Foam::sphPasses::pairForces
     vectorField& a
 )
 {
-    pressure
-  ? pairLoop<true>(s, W, v, c0, form, gradH, a)
-  : pairLoop<false>(s, W, v, c0, form, gradH, a);
+    const bool corrected = s.L.size() >= s.size() && s.size() > 0;
+    if (corrected)
+    {
+        pressure
+      ? pairLoop<true, true>(s, W, v, c0, form, gradH, a)
+      : pairLoop<false, true>(s, W, v, c0, form, gradH, a);
+    }
+    else
+    {
+        pressure
+      ? pairLoop<true, false>(s, W, v, c0, form, gradH, a)
+      : pairLoop<false, false>(s, W, v, c0, form, gradH, a);
+    }
 }

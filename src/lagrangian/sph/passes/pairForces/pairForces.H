@@ -16,8 +16,12 @@ Description
     over the fluid pairs, added to a (compile-time switches keep the terms
     not selected out of it). Pressure gradient forms: monaghan (momentum-
     conserving p_i/rho_i^2 + p_j/rho_j^2), mueller2003 (Mueller et al.
-    2003, (p_i + p_j)/(2 rho_i rho_j)); gradH the conservative variable-h
-    form (Price 2012; needs s.omega). Reads s.gradW from the density pass.
+    2003, (p_i + p_j)/(2 rho_i rho_j)), difference ((p_j - p_i)/(rho_i
+    rho_j): no force from a uniform pressure, the projection's form, Lind
+    et al. 2012); gradH the conservative variable-h
+    form (Price 2012; needs s.omega). Reads s.gradW from the density pass;
+    where s.L is set (gradientCorrection) the gradient term of a pair
+    (pressure, artificial viscosity) takes (L_i + L_j)/2 grad W_ij.
 
 SourceFiles
     pairForces.C
@@ -38,7 +42,7 @@ namespace sphPasses
 {
 
 //- Symmetric pressure-gradient forms
-enum class pressureGradientForm { monaghan, mueller2003 };
+enum class pressureGradientForm { monaghan, mueller2003, difference };
 extern const Enum<pressureGradientForm> pressureGradientNames;
 
 //- a += the pair terms: pressure (when pressure) in the given form (gradH:

@@ -86,7 +86,8 @@ void Foam::boundaryModels::adami2012::correct
     sphFluidState& s,
     const sphKernelTable& W,
     const equationOfState* eos,
-    const vector& g
+    const vector& g,
+    const bool clamp
 ) const
 {
     const label nb = s.xb.size();
@@ -105,9 +106,35 @@ void Foam::boundaryModels::adami2012::correct
             }
         );
         // Clamped like the fluid: a wall never pulls on the fluid
-        s.pb[b] = sumW > 0 ? max((sumP + (g & sumRhoR))/sumW, scalar(0)) : 0;
+        const scalar pb = sumW > 0 ? (sumP + (g & sumRhoR))/sumW : 0;
+        s.pb[b] = clamp ? max(pb, scalar(0)) : pb;
         if (eos) s.rhob[b] = eos->density(s.pb[b]);
     }
+}
+
+
+Foam::scalar Foam::boundaryModels::adami2012::wallPressureStencil
+(
+    const sphFluidState& s,
+    const sphKernelTable& W,
+    const label b,
+    const vector& g,
+    const std::function<void(label, scalar)>& visit
+) const
+{
+    vector sumRhoR(Zero);
+    const scalar sumW = sumFluid
+    (
+        s, W, b,
+        [&](label f, scalar w, const vector& r) { sumRhoR += s.rho[f]*w*r; }
+    );
+    if (!(sumW > 0)) return 0;
+    sumFluid
+    (
+        s, W, b,
+        [&](label f, scalar w, const vector&) { visit(f, w/sumW); }
+    );
+    return (g & sumRhoR)/sumW;
 }
 
 
@@ -115,9 +142,24 @@ void Foam::boundaryModels::adami2012::addAcceleration
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    vectorField& a
+    vectorField& a,
+    const bool difference
 ) const
 {
+    if (difference)
+    {
+        addWallSums
+        (
+            s, a,
+            [&](label i, label b, const vector& rib, scalar r, scalar hi, scalar hb)
+            {
+                return
+                   -s.mb[b]*(s.pb[b] - s.p[i])/(s.rho[i]*s.rhob[b])
+                   *W.dWdr(r, hi, hb)/r*corrected(s, i, rib);
+            }
+        );
+        return;
+    }
     addWallSums
     (
         s, a,
@@ -125,7 +167,7 @@ void Foam::boundaryModels::adami2012::addAcceleration
         {
             return
                -s.mb[b]*(s.p[i]/sqr(s.rho[i]) + s.pb[b]/sqr(s.rhob[b]))
-               *W.dWdr(r, hi, hb)/r*rib;
+               *W.dWdr(r, hi, hb)/r*corrected(s, i, rib);
         }
     );
 }

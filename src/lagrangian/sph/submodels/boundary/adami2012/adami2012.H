@@ -106,14 +106,28 @@ public:
         sphFluidState& s,
         const sphKernelTable& W,
         const equationOfState* eos,
-        const vector& g
+        const vector& g,
+        const bool clamp = true
+    ) const;
+
+    virtual bool linearWallPressure() const { return true; }
+
+    //- correct()'s extrapolation before its clamp at 0
+    virtual scalar wallPressureStencil
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const label b,
+        const vector& g,
+        const std::function<void(label, scalar)>& visit
     ) const;
 
     virtual void addAcceleration
     (
         const sphFluidState& s,
         const sphKernelTable& W,
-        vectorField& a
+        vectorField& a,
+        const bool difference = false
     ) const;
 };
 

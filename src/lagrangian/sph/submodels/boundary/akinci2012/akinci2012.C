@@ -106,15 +106,17 @@ void Foam::boundaryModels::akinci2012::addAcceleration
 (
     const sphFluidState& s,
     const sphKernelTable& W,
-    vectorField& a
+    vectorField& a,
+    const bool
 ) const
 {
+    // No wall pressure of its own (the fluid's, mirrored): one form only
     addWallSums
     (
         s, a,
         [&](label i, label b, const vector& rib, scalar r, scalar hi, scalar hb)
         {
-            return -s.mb[b]*s.p[i]/sqr(s.rho[i])*W.dWdr(r, hi, hb)/r*rib;
+            return -s.mb[b]*s.p[i]/sqr(s.rho[i])*W.dWdr(r, hi, hb)/r*corrected(s, i, rib);
         }
     );
 }

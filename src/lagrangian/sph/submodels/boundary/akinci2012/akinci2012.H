@@ -89,7 +89,8 @@ public:
     (
         const sphFluidState& s,
         const sphKernelTable& W,
-        vectorField& a
+        vectorField& a,
+        const bool difference = false
     ) const;
 };
 

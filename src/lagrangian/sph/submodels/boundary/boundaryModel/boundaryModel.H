@@ -35,6 +35,7 @@ SourceFiles
 #include "equationOfState.H"
 #include "viscousTerms.H"
 #include "periodicHalo.H"
+#include <functional>
 
 namespace Foam
 {
@@ -97,15 +98,37 @@ public:
 
     //- Update the boundary particles' own state once the fluid pressure
     //  is known (e.g. pressure extrapolation with body force g; density
-    //  from eos, or rest density without one); nothing by default
+    //  from eos, or rest density without one); nothing by default.
+    //  clamp: a wall pressure below 0 is held at 0 (false: a solver that
+    //  needs it linear in the fluid's)
     virtual void correct
     (
         sphFluidState& s,
         const sphKernelTable& W,
         const equationOfState* eos,
-        const vector& g
+        const vector& g,
+        const bool clamp = true
     ) const
     {}
+
+    //- Whether the wall pressure is linear in the fluid's, p_b = sum_f
+    //  w_f p_f + offset (a solver that assembles a pressure Poisson matrix
+    //  puts it there); false: the model has no wall pressure of its own
+    virtual bool linearWallPressure() const { return false; }
+
+    //- p_b's stencil under body force g: visit(f, w_f) for each fluid
+    //  particle f, returns the offset (linearWallPressure models)
+    virtual scalar wallPressureStencil
+    (
+        const sphFluidState& s,
+        const sphKernelTable& W,
+        const label b,
+        const vector& g,
+        const std::function<void(label, scalar)>& visit
+    ) const
+    {
+        return 0;
+    }
 
     //- Fill s.wallNbr for the current fluid positions
     virtual void findNeighbours(sphFluidState& s) const = 0;
@@ -125,6 +148,19 @@ public:
             const vector rib = s.x[i] - s.xb[b];
             visit(b, rib, mag(rib), s.h[i], s.hb[b]);
         }
+    }
+
+    //- A wall pair's direction r_ib as the pair pass takes its kernel
+    //  gradient (a scalar times r_ib): by L_i where a gradient correction
+    //  has set s.L
+    static vector corrected
+    (
+        const sphFluidState& s,
+        const label i,
+        const vector& rib
+    )
+    {
+        return s.L.size() > i ? (s.L[i] & rib) : rib;
     }
 
     //- out[i] += sum over the wall pairs of i of pair(i, b, r_ib, |r_ib|, h_i, h_b),
@@ -172,11 +208,14 @@ public:
         scalarField& drhodt
     ) const;
 
+    //- Add the walls' pressure force, in the pair pass's symmetric form
+    //  or (difference) its (p_b - p_i)/(rho_i rho_b) form
     virtual void addAcceleration
     (
         const sphFluidState& s,
         const sphKernelTable& W,
-        vectorField& a
+        vectorField& a,
+        const bool difference = false
     ) const = 0;
 
     //- Add the walls' viscous force (laminar viscosity, no-slip walls);

@@ -51,7 +51,7 @@ public:
 
     virtual void addAcceleration
     (
-        const sphFluidState&, const sphKernelTable&, vectorField&
+        const sphFluidState&, const sphKernelTable&, vectorField&, const bool
     ) const
     {}
 };

@@ -29,9 +29,7 @@ Description
     (SPlisHSPlasH): p only grows, a column at rest keeps too much. Below
     divergenceDensity rho0 (a kernel not full) no divergence solve. p, the
     step's pressure, is pDensity + pDivergence, both written for restarts.
-    The flow CFL's speed is at least referenceSpeed (sqrt(2 |g| H), H the
-    mesh's height along g): the first steps of a fluid at rest are not
-    longer than its solves can follow.
+    The case checks and the flow CFL step are incompressibleSolver's.
     Measured: src/lagrangian/sph/README.md, "Pressure solvers".
 
         pressureSolver
@@ -50,9 +48,6 @@ Description
             c0                  20;     // only with artificial viscosity
         }
 
-    Needs summation density, the monaghan pressure gradient and a
-    non-conservative smoothing length: FatalIOError otherwise.
-
 SourceFiles
     implicitSolver.C
     implicitSolverTemplates.C
@@ -62,8 +57,7 @@ SourceFiles
 #ifndef implicitSolver_H
 #define implicitSolver_H
 
-#include "pressureSolver.H"
-#include "stepLimits.H"
+#include "incompressibleSolver.H"
 #include "cappedSolveStop.H"
 #include "sphKernelTable.H"
 #include "scalarField.H"
@@ -75,7 +69,7 @@ namespace Foam
 
 class implicitSolver
 :
-    public pressureSolver
+    public incompressibleSolver
 {
 public:
 
@@ -85,12 +79,10 @@ public:
 
 private:
 
-    //- The model's name (messages) and whether it solves for a
-    //  divergence-free velocity before the density solve
-    const word name_;
+    //- Whether it solves for a divergence-free velocity before the
+    //  density solve
     const bool divergenceSolve_;
 
-    const stepLimits limits_;
     const scalar tolerance_;
     const scalar divergenceTolerance_;
     const scalar divergenceDensity_;
@@ -103,10 +95,6 @@ private:
 
     //- The stop when the density solve keeps reaching its cap
     cappedSolveStop cappedStop_;
-
-    //- The flow CFL's speed floor: by default the speed of a free fall
-    //  through the mesh's height along g, sqrt(2 |g| H)
-    scalar referenceSpeed_;
 
     //- Per particle: the factor alpha_i, and work arrays
     scalarField alpha_;
@@ -196,9 +184,7 @@ public:
     );
 
     virtual void start();
-    virtual scalar maxDeltaT() const;
     virtual void step(const scalar dt);
-    virtual scalar soundSpeed() const { return 0; }
     virtual void describe(Ostream& os) const;
     virtual void summary(Ostream& os) const;
 
