@@ -105,7 +105,10 @@ for a, k in enumerate(corrs):
                 ok = r['cause'] == 'bounded'
                 ax.scatter(j, i, s=260, marker='o' if ok else 'X',
                            color='tab:green' if ok else 'tab:red')
-                ax.annotate(f"{r['peak']:.1f}%" if ok else r['cause'], (j, i), fontsize=6,
+                label = f"{r['peak']:.1f}%" if ok else r['cause']
+                if r['cause'] == 'compressed':
+                    label += f"\n{r['peak']:.0f}%"
+                ax.annotate(label, (j, i), fontsize=6,
                             ha='center', va='center', xytext=(0, -13), textcoords='offset points')
         ax.set_title(f'{s}\n{k}', fontsize=8)
         ax.set_xticks(range(len(cfls)), [f'{c:g}' for c in cfls], fontsize=7)
@@ -125,6 +128,8 @@ def cell(r):
         return ''
     if r['cause'] == 'bounded':
         return f"{r['peak']:.1f} %, {r['aligned']:.3f}"
+    if r['cause'] == 'compressed':
+        return f"**compressed** {r['peak']:.1f} %"
     return f"**{r['cause']}**"
 
 
@@ -150,6 +155,22 @@ for N in Ns:
     for r in sorted(best, key=lambda r: r['wall_s']):
         pick.append(f"| {N} | {r['solver']} | {r['correction']} | {r['CFL']:g} | {r['wall_s']:.1f} | "
                     f"{r['peak']:.1f} % | {r['aligned']:.3f} |")
+# What to pick, from the map: per resolution the cheapest bounded run, the
+# least compressed and the closest front
+advice = []
+for N in Ns:
+    ok = [r for r in rows if r['N'] == N and r['cause'] == 'bounded']
+    if not ok:
+        advice.append(f'- a/{N}: no run bounded.')
+        continue
+    name = lambda r: (f"{r['solver']}" + (' + bonetLok' if r['correction'] != 'none' else '')
+                      + f" at CFL {r['CFL']:g}")
+    fast = min(ok, key=lambda r: r['wall_s'])
+    tight = min(ok, key=lambda r: r['peak'])
+    front = min(ok, key=lambda r: r['aligned'])
+    advice.append(f"- a/{N}: quickest {name(fast)} ({fast['wall_s']:.1f} s, {fast['peak']:.1f} %); "
+                  f"least compressed {name(tight)} ({tight['peak']:.1f} %, {tight['wall_s']:.1f} s); "
+                  f"closest front {name(front)} (aligned RMS {front['aligned']:.3f}).")
 failed = [r for r in rows if r['cause'] != 'bounded']
 causes = {}
 for r in failed:
@@ -159,8 +180,9 @@ intro = (f'Written by `./Allrun` (stability.py) from its {len(rows)} runs, {len(
          + '. A bounded cell gives the peak compression and the aligned RMS of the front; '
          'a failed one its cause.')
 if readme:
-    replace_section(readme, 'results', intro + '\n\n![map](stability.png)\n\n' + table
+    replace_section(readme, 'results', intro + '\n\n![map](images/stability.png)\n\n' + table
                     + '\n\nThe cheapest bounded run of each solver at each resolution (one thread; '
-                    'wall seconds of this map, two runs at a time):\n\n' + '\n'.join(pick),
+                    'wall seconds of this map, two runs at a time):\n\n' + '\n'.join(pick)
+                    + '\n\nWhat to pick, from these runs:\n\n' + '\n'.join(advice),
                     'stability.py')
     print(f'  -> {readme}')
