@@ -105,7 +105,7 @@ Foam::pressureSolvers::isph::isph(const dictionary& dict, sphCloud& cloud)
     if (Pstream::parRun())
     {
         FatalIOErrorInFunction(dict)
-            << "type isph runs serial only: its Eigen matrix spans one"
+            << "type isph runs serial only: its Eigen solve spans one"
             << " processor's particles. In parallel use dfsph or iisph (their"
             << " solves run through the halo), or run isph without -parallel"
             << exit(FatalIOError);
