@@ -216,12 +216,20 @@ void Foam::pressureSolvers::isph::markDirichlet()
         // No free surface: the pressure is known up to a constant, fixed
         // where a free surface would be, against g
         const vector& g = cloud_.g();
+        // Without gravity: where the last pressure was lowest, so that the
+        // new one is near p >= 0 (the symmetric gradient sees little
+        // tension)
         label top = 0;
-        if (mag(g) > 0)
+        for (label i = 0; i < n; ++i)
         {
-            forAll(s.x, i)
+            if
+            (
+                mag(g) > 0
+              ? (s.x[i] & g) < (s.x[top] & g)
+              : s.p[i] < s.p[top]
+            )
             {
-                if ((s.x[i] & g) < (s.x[top] & g)) top = i;
+                top = i;
             }
         }
         dirichlet_[top] = true;
