@@ -34,8 +34,9 @@ Description
         pass's operator, and the 4a dam break compresses 20-30 % with it.
     p = 0 where div r is below freeSurface d (the free surface, Lind et
     al. 2012), unless the particle is compressed and not alone; a fluid
-    with no free surface holds p = 0 at its particle farthest against g
-    (the gauge), its right-hand side less its mean. The pressure is not
+    with no free surface holds p = 0 at its particle farthest against g,
+    or without gravity at the particle of the lowest last pressure (the
+    gauge), its right-hand side less its mean. The pressure is not
     clamped at 0 (a clamp after the solve makes the warm-started steps
     diverge).
 
