@@ -136,18 +136,8 @@ Foam::pressureSolvers::isph::isph(const dictionary& dict, sphCloud& cloud)
             << " Cummins & Rudman 1999)" << exit(FatalIOError);
     }
     const boundaryModel& walls = cloud.boundary();
-    const bool cg =
-        readEnum
-        (
-            pressurePoisson::solverNames, "solver", dict,
-            pressurePoisson::solverType::BiCGSTAB
-        ) == pressurePoisson::solverType::CG;
-    const pressurePoisson::preconditionerType pre =
-        readEnum
-        (
-            pressurePoisson::preconditionerNames, "preconditioner", dict,
-            pressurePoisson::preconditionerType::diagonal
-        );
+    const bool cg = poisson_.solver() == pressurePoisson::solverType::CG;
+    const pressurePoisson::preconditionerType pre = poisson_.preconditioner();
     if (walls.active() && !walls.linearWallPressure())
     {
         FatalIOErrorInFunction(keywords::subDict(cloud.dict(), "boundary"))
@@ -412,10 +402,7 @@ Foam::label Foam::pressureSolvers::isph::solveConsistent
     for (label i = 0; i < n; ++i) s.U[i] = U[i];
     s.changed();
 
-    forAll(dirichlet_, i)
-    {
-        if (dirichlet_[i]) p[i] = 0;
-    }
+    // The Dirichlet entries of p are the step's zeros
     forAll(particle, r) p[particle[r]] = x[r];
     return it;
 }

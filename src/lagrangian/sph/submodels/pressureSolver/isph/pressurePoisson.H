@@ -114,6 +114,8 @@ public:
     label nNonZeros() const;
 
     label maxIterations() const { return maxIterations_; }
+    solverType solver() const { return solver_; }
+    preconditionerType preconditioner() const { return preconditioner_; }
 };
 
 } // End namespace Foam
