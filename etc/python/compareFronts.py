@@ -98,6 +98,11 @@ def solver_log(case):
         m = re.search(r'iterations per step ([\d.eE+-]+) \(density\) \+ ([\d.eE+-]+) \(divergence\)', text)
         if m:
             its = float(m.group(1)) + float(m.group(2))
+        else:
+            # isph: one Poisson solve per step
+            m = re.search(r'Poisson iterations per step ([\d.eE+-]+)', text)
+            if m:
+                its = float(m.group(1))
         comp = [(float(t), float(e)) for t, e in re.findall(
             r'^Time = (\S+)\s.*max\(rho/rho0-1\) = (\S+)', text, re.M)]
         m = re.search(r'max compression ([\d.eE+-]+) %', text)

@@ -133,18 +133,45 @@ def main():
         readme = sys.argv[2]
         images = os.path.join(os.path.dirname(os.path.abspath(readme)), 'images')
         os.makedirs(images, exist_ok=True)
-        lines = [f'Buchner 2002: impact peak P = {d_peak:.3f} at T = {d_peak_T:.3f}.', '',
-                 '| code | H/N | wall s | arrival T | impact peak | at T | peak error | T error | RMS | raw max |',
-                 '|---|---|---|---|---|---|---|---|---|---|']
+        lines = [f'Buchner 2002: impact peak P = {d_peak:.3f} at T = {d_peak_T:.3f}. Noise: the',
+                 'raw record\'s maximum over the smoothed impact peak.', '',
+                 '| code | H/N | wall s | arrival T | impact peak | at T | peak error | T error | RMS | raw max | noise |',
+                 '|---|---|---|---|---|---|---|---|---|---|---|']
         for r in rows:
             lines.append(f"| {r['code']} | {r['N']} | {r['wall_s']:.1f} | {r['arrival_T']:.2f} | "
                          f"{r['peak']:.3f} | {r['peak_T']:.2f} | {100 * r['peak_error']:+.1f} % | "
-                         f"{r['peak_T_error']:+.2f} | {r['rms']:.3f} | {r['raw_max']:.2f} |")
-        lines += ['']
+                         f"{r['peak_T_error']:+.2f} | {r['rms']:.3f} | {r['raw_max']:.2f} | "
+                         f"{r['raw_max'] / r['peak']:.1f} |")
+        lines += [''] + convergence(rows) + ['']
         for name, title in (('pressure', 'wall pressure'), ('errorVsTime', 'speed against accuracy')):
             shutil.copy(os.path.join(cases_dir, name + '.png'), os.path.join(images, name + '.png'))
             lines.append(f'![{title}](images/{name}.png)')
         replace_section(readme, 'results', '\n'.join(lines))
+
+
+def convergence(rows):
+    """Per code run at three successive doublings: the impact peak's
+    change at each, whether it falls (the series converges), and whether
+    each of the three is within 10 % and 0.1 in T of Buchner's."""
+    out = ['Convergence (impact peak, from the table: successive doublings of H/N):', '']
+    found = False
+    for code in sorted({r['code'] for r in rows}):
+        by_n = {r['N']: r for r in rows if r['code'] == code}
+        ns = sorted(by_n)
+        for a, b, c in zip(ns, ns[1:], ns[2:]):
+            if not (b == 2 * a and c == 2 * b):
+                continue
+            found = True
+            d1 = abs(by_n[b]['peak'] - by_n[a]['peak'])
+            d2 = abs(by_n[c]['peak'] - by_n[b]['peak'])
+            within = all(abs(by_n[n]['peak_error']) <= 0.1 and abs(by_n[n]['peak_T_error']) <= 0.1
+                         for n in (a, b, c))
+            out.append(f"- {code} H/{a}-H/{b}-H/{c}: |change| {d1:.3f} then {d2:.3f} "
+                       f"({'converging' if d2 < d1 else 'not converging'}); "
+                       f"{'all three' if within else 'not all three'} within 10 % and 0.1 in T.")
+    if not found:
+        out.append('- no code was run at three successive doublings.')
+    return out
 
 
 if __name__ == '__main__':

@@ -26,8 +26,16 @@ Foam::incompressibleSolver::incompressibleSolver
     pressureSolver(dict, cloud),
     name_(name),
     limits_(dict),
-    referenceSpeed_(0)
+    referenceSpeed_(0),
+    maxCompression_(keywords::getOrDefault<scalar>(dict, "maxCompression", 0))
 {
+    if (!(maxCompression_ >= 0 && maxCompression_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxCompression " << maxCompression_ << " must be in [0, 1)"
+            << " (max(rho/rho0 - 1) above which the step shrinks in"
+            << " proportion; 0: off)" << exit(FatalIOError);
+    }
     // A fluid at rest has no flow speed to limit its first steps, yet its
     // pressure must be built by the solve; falling from the top of the
     // mesh is as fast as gravity can make it (the mesh, not the particles:
@@ -109,17 +117,27 @@ Foam::incompressibleSolver::incompressibleSolver
 
 Foam::scalar Foam::incompressibleSolver::maxDeltaT() const
 {
-    return
+    scalar dt =
         limits_.maxDeltaT
         (
             cloud_.state(), 0, cloud_.viscous().nuStep(), referenceSpeed_
         );
+    // The solve is linear in the step's motion: where the density after
+    // the drift overshoots it (an impact), a shorter step follows it. From
+    // the density the particles have now, so a restart takes the same step
+    if (maxCompression_ > 0)
+    {
+        const scalar c = cloud_.maxDensityError();
+        if (c > maxCompression_) dt *= maxCompression_/c;
+    }
+    return dt;
 }
 
 
 void Foam::incompressibleSolver::describeStep(Ostream& os) const
 {
     os  << ", CFL " << limits_.CFL() << " (speed at least referenceSpeed "
-        << referenceSpeed_ << ")"
-        << ", neighbourSkin " << cloud_.neighbourSkin() << endl;
+        << referenceSpeed_ << ")";
+    if (maxCompression_ > 0) os << ", maxCompression " << maxCompression_;
+    os  << ", neighbourSkin " << cloud_.neighbourSkin() << endl;
 }

@@ -18,7 +18,11 @@ Description
     smoothing length, no neighbour skin, and the flow CFL step (stepLimits)
     whose speed is at least referenceSpeed, by default sqrt(2 |g| H) with H
     the mesh's height along g: the first steps of a fluid at rest are not
-    longer than its solve can follow. `c0` only for artificial viscosity.
+    longer than its solve can follow. `maxCompression` (default 0: off)
+    shortens the step in proportion where max(rho/rho0 - 1) is above it,
+    for impacts; off by default because a step shorter than the flow's
+    makes the solves' pressure noisier (tutorials/damBreak/README.md).
+    `c0` only for artificial viscosity.
 
 SourceFiles
     incompressibleSolver.C
@@ -47,6 +51,9 @@ protected:
 
     //- The flow CFL's speed floor
     scalar referenceSpeed_;
+
+    //- Compression above which the step shrinks in proportion (0: off)
+    const scalar maxCompression_;
 
 public:
 
