@@ -20,7 +20,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get('SPH_PROJECT_DIR', os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')), 'etc', 'python'))
-from foamio import time_dirs, read_positions, read_cloud_field, foam_value  # noqa: E402
+from foamio import time_dirs, read_positions, read_cloud_field, foam_value, foam_keywords  # noqa: E402
 from analysis import replace_section, threads  # noqa: E402
 
 
@@ -59,20 +59,24 @@ def analyse(case):
         wall = float(m[-1]) if m else None
     N = int(round(np.sqrt(rows[-1]['n']))) if rows else 0
     hByDx = float(value(case, 'system/sphInitDict', 'hByDx')[0])
-    return dict(case=case, L=L, nu=nu, F=F, umax=umax, rows=rows, N=N, wall=wall, hByDx=hByDx)
+    props = os.path.join(case, 'constant', 'sphProperties')
+    correction = (value(case, 'constant/sphProperties', 'gradientCorrection/type')[0]
+                  if 'gradientCorrection' in foam_keywords(props) else 'none')
+    return dict(case=case, L=L, nu=nu, F=F, umax=umax, rows=rows, N=N, wall=wall, hByDx=hByDx,
+                correction=correction)
 
 
 def write_readme(path, results, times):
     """The table under the README's results marker: L2 error per N and t."""
     lines = ['L2 error of u_x over the particles / u_max (steady centre-line speed), '
              f'written by `./Allrun` (scripts/morris.py); wall s is sphFoam\'s WallTime on {threads()}:', '',
-             '| h/dx | N across | particles | wall s | ' + ' | '.join(f't = {t:g} s' for t in times) + ' |',
-             '|---|---|---|---|' + '---|'*len(times)]
+             '| gradientCorrection | h/dx | N across | particles | wall s | ' + ' | '.join(f't = {t:g} s' for t in times) + ' |',
+             '|---|---|---|---|---|' + '---|'*len(times)]
     for r in results:
         by_t = {round(row['t'], 9): row['l2'] for row in r['rows']}
         cells = [f"{by_t[round(t, 9)]:.4f}" if round(t, 9) in by_t else '-' for t in times]
         wall = f"{r['wall']:.1f}" if r['wall'] is not None else '-'
-        lines.append(f"| {r['hByDx']:g} | {r['N']} | {r['rows'][-1]['n'] if r['rows'] else 0} | {wall} | " + ' | '.join(cells) + ' |')
+        lines.append(f"| {r['correction']} | {r['hByDx']:g} | {r['N']} | {r['rows'][-1]['n'] if r['rows'] else 0} | {wall} | " + ' | '.join(cells) + ' |')
     lines += ['', '![profiles](images/poiseuille.png)']
     replace_section(path, 'results', '\n'.join(lines))
 
