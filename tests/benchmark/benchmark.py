@@ -42,6 +42,8 @@ def sph_run(d, code, N, t):
     r["rate"] = r["fluid"]*r["steps"]/r["wall"]/1e6
     # Pressure iterations per step (dfsph: both solves); 0 for wcsph
     its = grab_all(log, r"iterations per step (\S+) \(density\) \+ (\S+) \(divergence\)")
+    # isph: BiCGSTAB iterations of its one Poisson solve
+    its = its or grab_all(log, r"Poisson iterations per step ([0-9.eE+-]+)")
     r["its"] = sum(its) if its else 0.0
     r["bpp"] = r["rss"]*2**20/(r["fluid"] + r["boundary"])
     return r
